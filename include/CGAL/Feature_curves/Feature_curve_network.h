@@ -1,0 +1,59 @@
+// The output of the package: feature curves as polylines, with their types.
+#ifndef CGAL_FEATURE_CURVES_FEATURE_CURVE_NETWORK_H
+#define CGAL_FEATURE_CURVES_FEATURE_CURVE_NETWORK_H
+
+#include <CGAL/Feature_curves/Principal_curvatures.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+
+/// \ingroup PkgFeatureCurvesRef
+/// Counts and timings of one run of `detect_feature_curves()`.
+struct Detection_statistics
+{
+  std::size_t input_points = 0;    ///< points given
+  std::size_t distinct_points = 0; ///< after merging exact duplicates
+  std::size_t candidates = 0;      ///< phase 1: ridge and valley candidates
+  std::size_t feature_points = 0;  ///< phase 2: candidates that passed the linearity test
+  std::size_t grown_polylines = 0; ///< phase 3: polylines before chaining
+  std::size_t gaps_bridged = 0;    ///< phase 4: pairs of ends joined
+  std::size_t t_junctions = 0;     ///< phase 4: ends joined to the inside of a curve
+  std::size_t short_curves_removed = 0; ///< phase 4: isolated curves shorter than the minimum
+  double average_spacing = 0;      ///< of the distinct points
+  double neighbor_radius = 0;      ///< omega, as used
+  double ridge_threshold = 0;      ///< as used
+  double valley_threshold = 0;     ///< as used
+  double phase_seconds[4] = {0, 0, 0, 0}; ///< wall time of each phase
+  bool interrupted = false;        ///< the callback stopped the run; the curves are then empty
+};
+
+/*!
+  \ingroup PkgFeatureCurvesRef
+  Feature curves as a graph: polyline `i` is `polylines[i]`, of type
+  `types[i]`.  Curves that meet (at a bridged gap, a T-junction or a corner
+  where three creases meet) share the identical point as an end point, and
+  `junctions` lists the points where three or more curve ends meet.  A closed
+  curve has `front() == back()`.
+*/
+template <class GeomTraits>
+struct Feature_curve_network
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef std::vector<Point_3> Polyline;
+
+  std::vector<Polyline> polylines;
+  std::vector<Feature_type> types;
+  std::vector<Point_3> junctions;
+  Detection_statistics statistics;
+
+  std::size_t size() const { return polylines.size(); }
+  bool empty() const { return polylines.empty(); }
+};
+
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_FEATURE_CURVE_NETWORK_H

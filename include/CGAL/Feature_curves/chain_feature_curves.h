@@ -1,0 +1,635 @@
+// Phase 4: the junction-aware chainer.
+#ifndef CGAL_FEATURE_CURVES_CHAIN_FEATURE_CURVES_H
+#define CGAL_FEATURE_CURVES_CHAIN_FEATURE_CURVES_H
+
+#include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Feature_curves/Feature_curve_network.h>
+#include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/internal/Default_parameters.h>
+#include <CGAL/Feature_curves/internal/Input_points.h>
+#include <CGAL/Feature_curves/internal/Point_grid.h>
+#include <CGAL/Feature_curves/parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <numeric>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+struct Chaining_settings
+{
+  double maximum_gap = 0;       // longest gap bridged
+  double cone_cosine = 0;       // cosine of the cone half-angle xi
+  bool join_t_junctions = true;
+  double minimum_length = 0;    // isolated curves shorter than this are dropped
+
+  template <class NP>
+  static Chaining_settings from(const NP& np, double omega)
+  {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    Chaining_settings s;
+    s.maximum_gap = length_parameter(np, internal_np::maximum_gap_length,
+                                     Default_parameters::maximum_gap_factor * omega, "maximum_gap_length");
+    const double xi = double(choose_parameter(get_parameter(np, internal_np::gap_cone_angle),
+                                              Default_parameters::gap_cone_angle_degrees));
+    if (!(xi > 0 && xi < 90)) throw Invalid_input_error("gap_cone_angle must be in (0, 90) degrees");
+    s.cone_cosine = std::cos(xi * 3.14159265358979323846 / 180.0);
+    s.join_t_junctions = choose_parameter(get_parameter(np, internal_np::join_t_junctions), true);
+    s.minimum_length = double(choose_parameter(get_parameter(np, internal_np::minimum_curve_length),
+                                               Default_parameters::minimum_curve_length_factor * omega));
+    if (!(s.minimum_length >= 0) || !std::isfinite(s.minimum_length))
+      throw Invalid_input_error("minimum_curve_length must be a non-negative finite length");
+    return s;
+  }
+};
+
+// Joins the polylines of phase 3 into a curve graph:
+//  1. ends that face each other, or whose rays meet, within the maximum gap
+//     and inside each other's cone are clustered; a cluster's ends all move to
+//     one junction point, the point nearest to all their rays (two facing
+//     ends: a bridged gap; three or more: a corner);
+//  2. (optional) every end still free that points, inside its cone, at the
+//     inside of a curve of its own type within the gap is joined to it there,
+//     and that curve is split, so that the junction is an end of all three;
+//  3. two curves of one type that end at the same point and nothing else
+//     ends there become one; a curve whose ends meet is closed;
+//  4. curves shorter than the minimum length that touch no other are dropped.
+template <class GeomTraits>
+class Curve_chainer
+{
+public:
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  typedef std::vector<Point_3> Polyline;
+
+  explicit Curve_chainer(const Chaining_settings& settings) : m_settings(settings) {}
+
+  void run(Feature_curve_network<GeomTraits>& network)
+  {
+    m_polylines.clear();
+    m_types.clear();
+    for (std::size_t i = 0; i < network.polylines.size(); ++i)
+      if (network.polylines[i].size() >= 2) {
+        m_polylines.push_back(network.polylines[i]);
+        m_types.push_back(network.types[i]);
+      }
+    Detection_statistics& stats = network.statistics;
+    stats.gaps_bridged = join_ends();
+    stats.t_junctions = m_settings.join_t_junctions ? join_t_junctions() : 0;
+    merge_through_points();
+    stats.short_curves_removed = remove_short_isolated();
+    network.polylines = std::move(m_polylines);
+    network.types = std::move(m_types);
+    network.junctions = junctions(network.polylines);
+  }
+
+  // Points where three or more curve ends meet.
+  static std::vector<Point_3> junctions(const std::vector<Polyline>& polylines)
+  {
+    std::map<std::array<double, 3>, std::size_t> count;
+    for (const Polyline& p : polylines) {
+      if (p.size() < 2 || p.front() == p.back()) continue;
+      ++count[key(p.front())];
+      ++count[key(p.back())];
+    }
+    std::vector<Point_3> result;
+    for (const auto& entry : count)
+      if (entry.second >= 3) result.emplace_back(entry.first[0], entry.first[1], entry.first[2]);
+    return result;
+  }
+
+private:
+  struct End
+  {
+    std::size_t curve;
+    bool at_back;
+    Point_3 point;
+    Vector_3 tangent; // unit, pointing out of the curve
+  };
+
+  static std::array<double, 3> key(const Point_3& p)
+  {
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+
+  static double length(const Vector_3& v) { return std::sqrt(CGAL::to_double(v.squared_length())); }
+
+  static bool is_closed(const Polyline& p) { return p.size() >= 3 && p.front() == p.back(); }
+
+  static double polyline_length(const Polyline& p)
+  {
+    double l = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) l += length(p[i] - p[i - 1]);
+    return l;
+  }
+
+  // Outward tangent at an end, from the chord to the vertex about one gap
+  // length back (a single segment is too noisy).
+  End make_end(std::size_t curve, bool at_back) const
+  {
+    const Polyline& p = m_polylines[curve];
+    const std::size_t n = p.size();
+    auto vertex = [&](std::size_t from_end) { return at_back ? p[n - 1 - from_end] : p[from_end]; };
+    const Point_3 tip = vertex(0);
+    std::size_t j = 1;
+    double reach = length(vertex(1) - tip);
+    while (j + 1 < n && reach < 0.5 * m_settings.maximum_gap) reach = length(vertex(++j) - tip);
+    Vector_3 t = tip - vertex(j);
+    const double l = length(t);
+    return End{curve, at_back, tip, l > 0 ? t / l : t};
+  }
+
+  std::vector<End> free_ends() const
+  {
+    std::vector<End> ends;
+    for (std::size_t c = 0; c < m_polylines.size(); ++c)
+      if (!is_closed(m_polylines[c])) {
+        ends.push_back(make_end(c, false));
+        ends.push_back(make_end(c, true));
+      }
+    return ends;
+  }
+
+  bool in_cone(const End& e, const Point_3& target) const
+  {
+    const Vector_3 v = target - e.point;
+    const double d = length(v);
+    if (d > m_settings.maximum_gap) return false;
+    if (d <= 1e-9 * m_settings.maximum_gap) return true;
+    return CGAL::to_double(v * e.tangent) >= m_settings.cone_cosine * d;
+  }
+
+  // Where the rays of two ends meet, if they do within the gap and the cones.
+  bool meeting_point(const End& a, const End& b, Point_3& meeting) const
+  {
+    const double c = CGAL::to_double(a.tangent * b.tangent);
+    if (std::abs(c) > 0.94) { // (anti)parallel: only facing ends, met half-way
+      meeting = CGAL::midpoint(a.point, b.point);
+      return in_cone(a, b.point) && in_cone(b, a.point);
+    }
+    // Closest points of the two lines a.point + s a.t and b.point + r b.t.
+    const Vector_3 w = a.point - b.point;
+    const double d = CGAL::to_double(a.tangent * w), e = CGAL::to_double(b.tangent * w);
+    const double denominator = 1 - c * c;
+    const double s = (c * e - d) / denominator, r = (e - c * d) / denominator;
+    const Point_3 on_a = a.point + s * a.tangent, on_b = b.point + r * b.tangent;
+    const double miss = length(on_a - on_b);
+    meeting = CGAL::midpoint(on_a, on_b);
+    return miss <= 0.5 * m_settings.maximum_gap && in_cone(a, meeting) && in_cone(b, meeting);
+  }
+
+  // The point nearest to the rays of `ends` (least squares, slightly pulled
+  // towards their tips so that (anti)parallel rays have one answer).
+  Point_3 junction_point(const std::vector<End>& ends) const
+  {
+    double A[3][3] = {{0}}, rhs[3] = {0, 0, 0};
+    const double pull = 0.05;
+    for (const End& e : ends) {
+      const double t[3] = {CGAL::to_double(e.tangent.x()), CGAL::to_double(e.tangent.y()),
+                           CGAL::to_double(e.tangent.z())};
+      const double p[3] = {CGAL::to_double(e.point.x()), CGAL::to_double(e.point.y()),
+                           CGAL::to_double(e.point.z())};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double m = (i == j ? 1.0 + pull : 0.0) - t[i] * t[j];
+          A[i][j] += m;
+          rhs[i] += m * p[j];
+        }
+    }
+    // Cramer's rule on the symmetric positive definite 3x3 system.
+    auto det3 = [](const double M[3][3]) {
+      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    };
+    const double det = det3(A);
+    double x[3];
+    for (int col = 0; col < 3; ++col) {
+      double M[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M[i][j] = j == col ? rhs[i] : A[i][j];
+      x[col] = det3(M) / det;
+    }
+    const Point_3 junction(x[0], x[1], x[2]);
+    for (const End& e : ends)
+      if (!(length(junction - e.point) <= m_settings.maximum_gap)) {
+        // Rays that do not converge: fall back to the centroid of the tips.
+        Vector_3 sum(0, 0, 0);
+        for (const End& f : ends) sum = sum + (f.point - CGAL::ORIGIN);
+        return CGAL::ORIGIN + sum / double(ends.size());
+      }
+    return junction;
+  }
+
+  // Moves an end of a curve to `target`: replaces the tip when the target is
+  // very close to it, appends it otherwise.
+  void move_end(std::size_t curve, bool at_back, const Point_3& target)
+  {
+    Polyline& p = m_polylines[curve];
+    Point_3& tip = at_back ? p.back() : p.front();
+    if (length(tip - target) <= 0.1 * m_settings.maximum_gap && p.size() > 2) tip = target;
+    else if (at_back) p.push_back(target);
+    else p.insert(p.begin(), target);
+  }
+
+  // Step 1.  Returns the number of pairs of ends joined.
+  std::size_t join_ends()
+  {
+    std::vector<End> ends = free_ends();
+    struct Pair_candidate
+    {
+      double distance;
+      std::size_t a, b;
+    };
+    std::vector<Pair_candidate> pairs;
+    {
+      std::vector<Point_3> tips;
+      for (const End& e : ends) tips.push_back(e.point);
+      std::vector<std::uint32_t> all(tips.size());
+      std::iota(all.begin(), all.end(), 0u);
+      const Point_grid<GeomTraits> grid(tips, all, m_settings.maximum_gap);
+      for (std::size_t a = 0; a < ends.size(); ++a)
+        grid.for_each_in_ball(tips[a], m_settings.maximum_gap, [&](std::size_t b) {
+          if (b <= a) return;
+          if (ends[a].curve == ends[b].curve &&
+              polyline_length(m_polylines[ends[a].curve]) < 2 * m_settings.maximum_gap)
+            return; // a short curve does not close on itself
+          Point_3 meeting;
+          if (meeting_point(ends[a], ends[b], meeting))
+            pairs.push_back({length(ends[a].point - ends[b].point), a, b});
+        });
+    }
+    std::sort(pairs.begin(), pairs.end(), [](const Pair_candidate& x, const Pair_candidate& y) {
+      return std::tie(x.distance, x.a, x.b) < std::tie(y.distance, y.a, y.b);
+    });
+
+    // Clusters by union-find, closest pairs first.  A cluster never holds both
+    // ends of a curve together with other ends, and stays within two gaps.
+    std::vector<std::size_t> parent(ends.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<std::vector<std::size_t>> members(ends.size());
+    for (std::size_t i = 0; i < ends.size(); ++i) members[i] = {i};
+    std::function<std::size_t(std::size_t)> root = [&](std::size_t i) {
+      return parent[i] == i ? i : parent[i] = root(parent[i]);
+    };
+    std::size_t joined = 0;
+    for (const Pair_candidate& pc : pairs) {
+      std::size_t ra = root(pc.a), rb = root(pc.b);
+      if (ra == rb) continue;
+      std::vector<std::size_t> merged = members[ra];
+      merged.insert(merged.end(), members[rb].begin(), members[rb].end());
+      if (!acceptable_cluster(ends, merged)) continue;
+      parent[rb] = ra;
+      members[ra] = std::move(merged);
+      members[rb].clear();
+      ++joined;
+    }
+
+    for (std::size_t r = 0; r < ends.size(); ++r) {
+      if (root(r) != r || members[r].size() < 2) continue;
+      std::vector<End> cluster;
+      for (std::size_t i : members[r]) cluster.push_back(ends[i]);
+      const Point_3 j = junction_point(cluster);
+      for (const End& e : cluster) move_end(e.curve, e.at_back, j);
+    }
+    return joined;
+  }
+
+  bool acceptable_cluster(const std::vector<End>& ends, const std::vector<std::size_t>& cluster) const
+  {
+    if (cluster.size() > 2) {
+      std::vector<std::size_t> curves;
+      for (std::size_t i : cluster) curves.push_back(ends[i].curve);
+      std::sort(curves.begin(), curves.end());
+      if (std::adjacent_find(curves.begin(), curves.end()) != curves.end()) return false;
+    }
+    for (std::size_t i : cluster)
+      for (std::size_t j : cluster)
+        if (length(ends[i].point - ends[j].point) > 2 * m_settings.maximum_gap) return false;
+    return true;
+  }
+
+  // Step 2.  Returns the number of T-junctions made.
+  std::size_t join_t_junctions()
+  {
+    // Ends that step 1 left alone: not shared with any other end.
+    std::map<std::array<double, 3>, std::size_t> end_count;
+    for (const Polyline& p : m_polylines)
+      if (!is_closed(p)) {
+        ++end_count[key(p.front())];
+        ++end_count[key(p.back())];
+      }
+
+    std::vector<Point_3> vertices;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> owner; // (curve, vertex)
+    for (std::size_t c = 0; c < m_polylines.size(); ++c)
+      for (std::size_t v = 0; v < m_polylines[c].size(); ++v) {
+        vertices.push_back(m_polylines[c][v]);
+        owner.emplace_back(std::uint32_t(c), std::uint32_t(v));
+      }
+    double longest_segment = 0;
+    for (const Polyline& p : m_polylines)
+      for (std::size_t v = 1; v < p.size(); ++v) longest_segment = std::max(longest_segment, length(p[v] - p[v - 1]));
+    std::vector<std::uint32_t> all(vertices.size());
+    std::iota(all.begin(), all.end(), 0u);
+    const Point_grid<GeomTraits> grid(vertices, all, m_settings.maximum_gap);
+
+    struct Split
+    {
+      std::size_t curve, segment; // the target point lies on segment [segment, segment + 1]
+      double parameter;
+      Point_3 point;
+      std::size_t end_curve;
+      bool end_at_back;
+    };
+    std::vector<Split> splits;
+    for (const End& e : free_ends()) {
+      if (end_count[key(e.point)] != 1) continue;
+      double best = m_settings.maximum_gap;
+      Split found{0, 0, 0, e.point, 0, false};
+      bool any = false;
+      grid.for_each_in_ball(e.point, m_settings.maximum_gap + longest_segment, [&](std::size_t vi) {
+        const std::size_t c = owner[vi].first, v = owner[vi].second;
+        if (m_types[c] != m_types[e.curve] || v + 1 >= m_polylines[c].size()) return;
+        if (c == e.curve && !far_along_curve(e, v)) return;
+        const Point_3 &p = m_polylines[c][v], &q = m_polylines[c][v + 1];
+        const Vector_3 seg = q - p;
+        const double l2 = CGAL::to_double(seg.squared_length());
+        double s = l2 > 0 ? CGAL::to_double((e.point - p) * seg) / l2 : 0;
+        s = std::min(1.0, std::max(0.0, s));
+        const Point_3 x = p + s * seg;
+        const double d = length(x - e.point);
+        if (d < best && in_cone(e, x)) {
+          best = d;
+          found = Split{c, v, s, x, e.curve, e.at_back};
+          any = true;
+        }
+      });
+      if (any) splits.push_back(found);
+    }
+    return apply_splits(splits);
+  }
+
+  // For a T onto the curve's own body: the target vertex must be far from the
+  // end along the curve (else it is the curve's own tail).
+  bool far_along_curve(const End& e, std::size_t vertex) const
+  {
+    const Polyline& p = m_polylines[e.curve];
+    double along = 0;
+    if (e.at_back)
+      for (std::size_t i = vertex + 1; i + 1 < p.size(); ++i) along += length(p[i + 1] - p[i]);
+    else
+      for (std::size_t i = 0; i < vertex; ++i) along += length(p[i + 1] - p[i]);
+    return along > 3 * m_settings.maximum_gap;
+  }
+
+  // Returns the number of T-junctions made.
+  template <class Split>
+  std::size_t apply_splits(std::vector<Split>& splits)
+  {
+    // Snap targets to a vertex when close, so that several ends meeting one
+    // curve at about the same place share a single junction.
+    const double snap = 0.25 * m_settings.maximum_gap;
+    for (Split& s : splits) {
+      const Polyline& p = m_polylines[s.curve];
+      for (std::size_t v : {s.segment, s.segment + 1})
+        if (length(p[v] - s.point) <= snap) {
+          s.point = p[v];
+          s.segment = v;
+          s.parameter = 0;
+          break;
+        }
+    }
+    // The tip of each moving end, to find its curve again once curves are cut.
+    std::map<std::array<double, 3>, char> moving;
+    std::vector<Point_3> tips;
+    for (const Split& s : splits) {
+      const Polyline& p = m_polylines[s.end_curve];
+      tips.push_back(s.end_at_back ? p.back() : p.front());
+      moving[key(tips.back())] = 1;
+    }
+    // A target on the tip of a moving end would be left behind by it.
+    std::vector<Split> kept;
+    std::vector<Point_3> kept_tips;
+    for (std::size_t i = 0; i < splits.size(); ++i)
+      if (!moving.count(key(splits[i].point))) {
+        kept.push_back(splits[i]);
+        kept_tips.push_back(tips[i]);
+      }
+
+    std::vector<std::size_t> order(kept.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return std::tie(kept[a].curve, kept[a].segment, kept[a].parameter, a) <
+             std::tie(kept[b].curve, kept[b].segment, kept[b].parameter, b);
+    });
+    std::vector<Split> sorted;
+    for (std::size_t i : order) sorted.push_back(kept[i]);
+    // Merge targets on one curve that are within the snap distance.
+    for (std::size_t i = 1; i < sorted.size(); ++i)
+      if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= snap)
+        sorted[i].point = sorted[i - 1].point;
+    for (std::size_t i = 0; i < sorted.size(); ++i) kept[order[i]].point = sorted[i].point;
+
+    std::size_t first = 0;
+    while (first < sorted.size()) {
+      std::size_t last = first;
+      while (last < sorted.size() && sorted[last].curve == sorted[first].curve) ++last;
+      split_curve(sorted[first].curve, sorted, first, last);
+      first = last;
+    }
+
+    std::map<std::array<double, 3>, std::pair<std::size_t, bool>> end_of_tip;
+    for (std::size_t c = 0; c < m_polylines.size(); ++c)
+      if (!is_closed(m_polylines[c])) {
+        end_of_tip[key(m_polylines[c].front())] = {c, false};
+        end_of_tip[key(m_polylines[c].back())] = {c, true};
+      }
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+      const auto it = end_of_tip.find(key(kept_tips[i]));
+      if (it != end_of_tip.end()) move_end(it->second.first, it->second.second, kept[i].point);
+    }
+    return kept.size();
+  }
+
+  // Cuts a curve at the split points [first, last), sorted along it.
+  template <class Split>
+  void split_curve(std::size_t curve, const std::vector<Split>& splits, std::size_t first, std::size_t last)
+  {
+    const Polyline original = m_polylines[curve];
+    std::vector<Polyline> pieces(1);
+    auto add = [&](const Point_3& x) {
+      if (pieces.back().empty() || !(pieces.back().back() == x)) pieces.back().push_back(x);
+    };
+    std::size_t next = first;
+    for (std::size_t v = 0; v < original.size(); ++v) {
+      add(original[v]);
+      if (v + 1 == original.size()) break;
+      while (next < last && on_segment(original[v], original[v + 1], splits[next].point)) {
+        const Point_3 x = splits[next].point;
+        add(x);
+        if (pieces.back().size() >= 2) pieces.emplace_back(1, x);
+        while (next < last && splits[next].point == x) ++next;
+      }
+    }
+    while (!pieces.empty() && pieces.back().size() < 2) pieces.pop_back();
+    // A closed curve cut at one place or more opens there: its first and last
+    // pieces join through the old closing vertex.
+    if (is_closed(original) && pieces.size() >= 2) {
+      Polyline joined = pieces.back();
+      joined.insert(joined.end(), pieces.front().begin() + 1, pieces.front().end());
+      pieces.front() = std::move(joined);
+      pieces.pop_back();
+    }
+    if (pieces.empty()) return;
+    m_polylines[curve] = pieces[0];
+    for (std::size_t i = 1; i < pieces.size(); ++i) {
+      m_polylines.push_back(pieces[i]);
+      m_types.push_back(m_types[curve]);
+    }
+  }
+
+  static bool on_segment(const Point_3& p, const Point_3& q, const Point_3& x)
+  {
+    if (x == p || x == q) return true;
+    const Vector_3 seg = q - p;
+    const double l2 = CGAL::to_double(seg.squared_length());
+    if (!(l2 > 0)) return false;
+    const double s = CGAL::to_double((x - p) * seg) / l2;
+    if (s < 0 || s > 1) return false;
+    return CGAL::to_double((p + s * seg - x).squared_length()) <= 1e-18 * l2 + 1e-300;
+  }
+
+  // Step 3.
+  void merge_through_points()
+  {
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      std::map<std::array<double, 3>, std::vector<std::pair<std::size_t, bool>>> ends_at;
+      for (std::size_t c = 0; c < m_polylines.size(); ++c) {
+        const Polyline& p = m_polylines[c];
+        if (p.size() < 2 || is_closed(p)) continue;
+        ends_at[key(p.front())].emplace_back(c, false);
+        ends_at[key(p.back())].emplace_back(c, true);
+      }
+      for (const auto& entry : ends_at) {
+        if (entry.second.size() != 2) continue;
+        const auto [a, a_back] = entry.second[0];
+        const auto [b, b_back] = entry.second[1];
+        if (a == b) { // both ends of one curve: close it
+          Polyline& p = m_polylines[a];
+          p.back() = p.front();
+          changed = true;
+          break;
+        }
+        if (m_types[a] != m_types[b]) continue;
+        Polyline first = m_polylines[a], second = m_polylines[b];
+        if (!a_back) std::reverse(first.begin(), first.end());
+        if (b_back) std::reverse(second.begin(), second.end());
+        first.insert(first.end(), second.begin() + 1, second.end());
+        m_polylines[a] = std::move(first);
+        m_polylines.erase(m_polylines.begin() + std::ptrdiff_t(b));
+        m_types.erase(m_types.begin() + std::ptrdiff_t(b));
+        changed = true;
+        break;
+      }
+    }
+  }
+
+  // Step 4.  Returns the number of curves removed.
+  std::size_t remove_short_isolated()
+  {
+    std::map<std::array<double, 3>, std::size_t> end_count;
+    for (const Polyline& p : m_polylines)
+      if (!is_closed(p)) {
+        ++end_count[key(p.front())];
+        ++end_count[key(p.back())];
+      }
+    std::vector<Polyline> kept;
+    std::vector<Feature_type> kept_types;
+    std::size_t removed = 0;
+    for (std::size_t c = 0; c < m_polylines.size(); ++c) {
+      const Polyline& p = m_polylines[c];
+      const bool isolated = is_closed(p) || (end_count[key(p.front())] == 1 && end_count[key(p.back())] == 1);
+      if (isolated && polyline_length(p) < m_settings.minimum_length) {
+        ++removed;
+        continue;
+      }
+      kept.push_back(p);
+      kept_types.push_back(m_types[c]);
+    }
+    m_polylines = std::move(kept);
+    m_types = std::move(kept_types);
+    return removed;
+  }
+
+  Chaining_settings m_settings;
+  std::vector<Polyline> m_polylines;
+  std::vector<Feature_type> m_types;
+};
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Phase 4: joins the polylines of `grow_feature_curves()` into a curve graph.
+  Two ends that face each other across a gap are bridged; three or more ends
+  whose rays meet (a corner where creases meet) are moved to one junction
+  point, the least-squares meeting point of their rays; with
+  `join_t_junctions`, an end that points at the inside of another curve of its
+  type is joined to it, and that curve is split there.  In the result, curves
+  that meet share the identical point as an end point, and a closed curve has
+  `front() == back()`.  An end joins only what lies within `maximum_gap_length`
+  and inside its cone of half-angle `gap_cone_angle` around its tangent.
+
+  \param curves the polylines to chain, modified in place
+  \param np named parameters:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{neighbor_radius} \cgalParamDescription{omega, the unit of the defaults below;
+      needed unless both `maximum_gap_length` and `minimum_curve_length` are given} \cgalParamNEnd
+    \cgalParamNBegin{maximum_gap_length} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{gap_cone_angle} \cgalParamDescription{xi, degrees, in (0, 90)} \cgalParamDefault{30} \cgalParamNEnd
+    \cgalParamNBegin{join_t_junctions} \cgalParamDefault{true} \cgalParamNEnd
+    \cgalParamNBegin{minimum_curve_length}
+      \cgalParamDescription{curves shorter than this that touch no other curve are dropped}
+      \cgalParamDefault{3 omega}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+  \throws Invalid_input_error when a length is missing or out of range.
+*/
+template <class GeomTraits, class NP = CGAL::parameters::Default_named_parameters>
+void chain_feature_curves(Feature_curve_network<GeomTraits>& curves,
+                          const NP& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::is_default_parameter;
+  if (curves.types.size() != curves.polylines.size())
+    throw Invalid_input_error("chain_feature_curves: one type per polyline is needed");
+  double omega = 0;
+  const bool needs_omega = is_default_parameter<NP, internal_np::maximum_gap_length_t>::value ||
+                           is_default_parameter<NP, internal_np::minimum_curve_length_t>::value;
+  if (needs_omega) {
+    if (is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
+      throw Invalid_input_error("chain_feature_curves needs neighbor_radius, or both maximum_gap_length "
+                                "and minimum_curve_length");
+    omega = internal::neighbor_radius(np, 0.0);
+  }
+  for (const auto& polyline : curves.polylines)
+    for (const auto& p : polyline)
+      if (!internal::is_finite_point(p)) throw Invalid_input_error("a polyline has a non-finite vertex");
+  internal::Curve_chainer<GeomTraits>(internal::Chaining_settings::from(np, omega)).run(curves);
+}
+
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_CHAIN_FEATURE_CURVES_H

@@ -1,0 +1,228 @@
+// Phase 3: polylines grown through the feature points.
+#ifndef CGAL_FEATURE_CURVES_GROW_FEATURE_CURVES_H
+#define CGAL_FEATURE_CURVES_GROW_FEATURE_CURVES_H
+
+#include <CGAL/Feature_curves/Feature_curve_network.h>
+#include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/filter_feature_candidates.h>
+#include <CGAL/Feature_curves/internal/Point_grid.h>
+#include <CGAL/Feature_curves/parameters.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+// Grows the polylines of one feature type, seed after seed in order of
+// decreasing curvature ratio (the thesis' heap).  From a seed, the curve steps
+// along the feature direction (the direction of least curvature, along the
+// ridge) in both senses.  Each step goes omega ahead, takes the centroid of the
+// feature points there whose direction agrees with the curve's, and follows
+// their mean direction.  Points near the curve are marked as used, and a curve
+// stops where no unused feature point lies ahead.
+template <class GeomTraits>
+class Curve_grower
+{
+public:
+  typedef typename GeomTraits::Point_3 Point_3;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  // Feature directions within this angle of the curve's count as the same line.
+  static constexpr double alignment_cosine = 0.8191520442889918; // cos 35 degrees
+  // A curve stops rather than turn by more than this in one step.
+  static constexpr double turn_cosine = 0.7071067811865476;      // cos 45 degrees
+
+  Curve_grower(const std::vector<Point_3>& points,
+               const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+               const std::vector<Feature_type>& features, double neighbor_radius)
+    : m_points(points), m_curvatures(curvatures), m_features(features), m_radius(neighbor_radius),
+      m_used(points.size(), 0)
+  {}
+
+  void grow(Feature_type type, Feature_curve_network<GeomTraits>& out)
+  {
+    std::vector<std::uint32_t> members;
+    for (std::size_t i = 0; i < m_features.size(); ++i)
+      if (m_features[i] == type) members.push_back(std::uint32_t(i));
+    if (members.empty()) return;
+    const Point_grid<GeomTraits> grid(m_points, members, m_radius);
+    m_grid = &grid;
+
+    // The heap of the thesis, as one sort: same order, no updates needed.
+    std::sort(members.begin(), members.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const double ra = CGAL::to_double(m_curvatures[a].curvature_ratio());
+      const double rb = CGAL::to_double(m_curvatures[b].curvature_ratio());
+      if (ra != rb) return ra > rb;
+      const double ka = std::abs(CGAL::to_double(m_curvatures[a].feature_curvature()));
+      const double kb = std::abs(CGAL::to_double(m_curvatures[b].feature_curvature()));
+      return ka != kb ? ka > kb : a < b;
+    });
+
+    for (std::uint32_t seed : members) {
+      if (m_used[seed]) continue;
+      std::vector<Point_3> polyline = grow_from(seed);
+      if (polyline.size() >= 2) {
+        out.polylines.push_back(std::move(polyline));
+        out.types.push_back(type);
+      }
+    }
+    m_grid = nullptr;
+  }
+
+private:
+  Vector_3 direction(std::uint32_t i) const { return m_curvatures[i].feature_direction(); }
+
+  // Mean position and sign-aligned mean direction of the feature points within
+  // omega of `center` whose direction is within the alignment angle of `axis`.
+  struct Local_line
+  {
+    Vector_3 position_sum = Vector_3(0, 0, 0), direction_sum = Vector_3(0, 0, 0);
+    std::size_t count = 0, unused = 0;
+  };
+
+  Local_line local_line(const Point_3& center, const Vector_3& axis) const
+  {
+    Local_line line;
+    m_grid->for_each_in_ball(center, m_radius, [&](std::size_t j) {
+      const Vector_3 t = direction(std::uint32_t(j));
+      const double c = CGAL::to_double(t * axis);
+      if (std::abs(c) < alignment_cosine) return;
+      line.position_sum = line.position_sum + (m_points[j] - center);
+      line.direction_sum = line.direction_sum + (c < 0 ? -t : t);
+      ++line.count;
+      if (!m_used[j]) ++line.unused;
+    });
+    return line;
+  }
+
+  // Marks the points that a curve vertex at `center` with direction `axis`
+  // accounts for: aligned points within omega, any point within omega / 2.
+  void mark_used(const Point_3& center, const Vector_3& axis)
+  {
+    const double half2 = 0.25 * m_radius * m_radius;
+    m_grid->for_each_in_ball(center, m_radius, [&](std::size_t j) {
+      if (std::abs(CGAL::to_double(direction(std::uint32_t(j)) * axis)) >= alignment_cosine ||
+          CGAL::to_double((m_points[j] - center).squared_length()) <= half2)
+        m_used[j] = 1;
+    });
+  }
+
+  static Vector_3 normalized(const Vector_3& v)
+  {
+    const double l = std::sqrt(CGAL::to_double(v.squared_length()));
+    return l > 0 ? v / l : v;
+  }
+
+  std::vector<Point_3> grow_from(std::uint32_t seed)
+  {
+    const Vector_3 t = direction(seed);
+    // Start on the centre line of the band of feature points: move the seed
+    // across the feature, not along it.
+    const Local_line around = local_line(m_points[seed], t);
+    Point_3 start = m_points[seed];
+    if (around.count > 0) {
+      const Vector_3 offset = around.position_sum / double(around.count);
+      start = start + (offset - (offset * t) * t);
+    }
+    mark_used(start, t);
+    m_used[seed] = 1;
+
+    std::vector<Point_3> backward = march(start, -t), forward = march(start, t);
+    std::vector<Point_3> polyline(backward.rbegin(), backward.rend());
+    polyline.push_back(start);
+    polyline.insert(polyline.end(), forward.begin(), forward.end());
+    return polyline;
+  }
+
+  std::vector<Point_3> march(Point_3 current, Vector_3 heading)
+  {
+    std::vector<Point_3> vertices;
+    // Every step marks at least one more point, so this bound is never the
+    // reason to stop on a well-formed input; it only guards the loop.
+    for (std::size_t step = 0; step < m_points.size(); ++step) {
+      const Point_3 probe = current + m_radius * heading;
+      const Local_line ahead = local_line(probe, heading);
+      if (ahead.unused == 0) break;
+      const Point_3 next = probe + ahead.position_sum / double(ahead.count);
+      const Vector_3 chord = next - current;
+      if (CGAL::to_double(chord * heading) < 0.25 * m_radius) break;
+      const Vector_3 new_heading = normalized(normalized(ahead.direction_sum) + normalized(chord));
+      if (CGAL::to_double(new_heading * heading) < turn_cosine) break;
+      // Consume the aligned points around the probe as well, so that the
+      // loop advances even when the centroid falls short of them.
+      m_grid->for_each_in_ball(probe, m_radius, [&](std::size_t j) {
+        if (std::abs(CGAL::to_double(direction(std::uint32_t(j)) * heading)) >= alignment_cosine)
+          m_used[j] = 1;
+      });
+      mark_used(next, new_heading);
+      vertices.push_back(next);
+      current = next;
+      heading = new_heading;
+    }
+    return vertices;
+  }
+
+  const std::vector<Point_3>& m_points;
+  const std::vector<Principal_curvatures<GeomTraits>>& m_curvatures;
+  const std::vector<Feature_type>& m_features;
+  double m_radius;
+  std::vector<char> m_used;
+  const Point_grid<GeomTraits>* m_grid = nullptr;
+};
+
+template <class GeomTraits>
+Feature_curve_network<GeomTraits>
+grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
+            const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+            const std::vector<Feature_type>& features, double neighbor_radius)
+{
+  Feature_curve_network<GeomTraits> network;
+  Curve_grower<GeomTraits> grower(points, curvatures, features, neighbor_radius);
+  grower.grow(Feature_type::RIDGE, network);
+  grower.grow(Feature_type::VALLEY, network);
+  network.statistics.grown_polylines = network.polylines.size();
+  return network;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Phase 3: grows polylines through the feature points (the output of
+  `filter_feature_candidates()`), ridges and valleys apart.  Seeds are taken by
+  decreasing curvature ratio; from each, the curve advances by steps of omega
+  along the feature direction, the principal direction of the curvature of
+  smaller magnitude, which runs along a ridge or valley.
+
+  \param points the input points
+  \param curvatures the output of `compute_principal_curvatures()`
+  \param features the output of `filter_feature_candidates()`
+  \param np optional named parameters: `point_map`, and `neighbor_radius` (omega,
+  default `neighbor_radius_factor` (2.5) times the average spacing).
+  \returns the polylines, not yet chained (no junctions).
+*/
+template <class PointRange, class GeomTraits, class NP = CGAL::parameters::Default_named_parameters>
+Feature_curve_network<GeomTraits>
+grow_feature_curves(const PointRange& points,
+                    const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                    const std::vector<Feature_type>& features,
+                    const NP& np = CGAL::parameters::default_values())
+{
+  typedef Point_set_processing_3_np_helper<PointRange, NP> Helper;
+  const auto pts = internal::copy_points<GeomTraits>(points, Helper::get_const_point_map(points, np));
+  internal::check_sizes(pts.size(), curvatures, features);
+  const double omega = internal::standalone_neighbor_radius<GeomTraits>(pts, np);
+  return internal::grow_curves(pts, curvatures, features, omega);
+}
+
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_GROW_FEATURE_CURVES_H

@@ -1,0 +1,74 @@
+// The defaults of every parameter, in one place.  Lengths are multiples of the
+// neighbour radius omega, itself a multiple of the average spacing, so that a
+// call without parameters behaves the same whatever the unit of the data.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_DEFAULT_PARAMETERS_H
+#define CGAL_FEATURE_CURVES_INTERNAL_DEFAULT_PARAMETERS_H
+
+#include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/parameters.h>
+
+#include <cmath>
+#include <string>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+struct Default_parameters
+{
+  // omega = kappa * average spacing (the thesis' kappa).
+  static constexpr double neighbor_radius_factor = 2.5;
+  // Curvature thresholds, as multiples of 1 / omega.
+  static constexpr double ridge_threshold_factor = 0.5;
+  static constexpr double valley_threshold_factor = -0.5;
+  // Phase 2: delta = 1.5 omega (the thesis' choice), ellipsoid axes c * delta.
+  static constexpr double correlation_radius_factor = 1.5;
+  static constexpr double ellipsoid_ratio = 0.4;
+  static constexpr double correlation_threshold = 0.6;
+  // Phase 4.
+  static constexpr double gap_cone_angle_degrees = 30.0;
+  static constexpr double maximum_gap_factor = 3.0;
+  static constexpr double minimum_curve_length_factor = 3.0;
+};
+
+inline double check_positive_length(double value, const char* name)
+{
+  if (!(value > 0) || !std::isfinite(value))
+    throw Invalid_input_error(std::string(name) + " must be a positive finite length");
+  return value;
+}
+
+// A parameter from `np` if given (then checked), `fallback` otherwise.
+template <class NP, class Tag>
+double length_parameter(const NP& np, Tag tag, double fallback, const char* name)
+{
+  if (CGAL::parameters::is_default_parameter<NP, Tag>::value) return fallback;
+  return check_positive_length(double(CGAL::parameters::choose_parameter(
+                                 CGAL::parameters::get_parameter(np, tag), fallback)),
+                               name);
+}
+
+// omega: the named parameter `neighbor_radius`, else kappa * spacing.
+template <class NP>
+double neighbor_radius(const NP& np, double average_spacing)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  if (!CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
+    return check_positive_length(
+      double(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), 1.0)),
+      "neighbor_radius");
+  const double kappa = double(choose_parameter(get_parameter(np, internal_np::neighbor_radius_factor),
+                                               Default_parameters::neighbor_radius_factor));
+  if (!(kappa > 0) || !std::isfinite(kappa))
+    throw Invalid_input_error("neighbor_radius_factor must be positive and finite");
+  if (!(average_spacing > 0))
+    throw Invalid_input_error("the points have no spacing (all coincide): pass neighbor_radius");
+  return kappa * average_spacing;
+}
+
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_DEFAULT_PARAMETERS_H

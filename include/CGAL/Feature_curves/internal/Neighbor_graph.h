@@ -1,0 +1,104 @@
+// The k nearest neighbours of every point, found once with CGAL's orthogonal
+// k-neighbour search and kept for the fit, the normal orientation and the
+// average spacing.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
+#define CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
+
+#include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Feature_curves/internal/Progress.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/for_each.h>
+#include <CGAL/property_map.h>
+
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+template <class GeomTraits>
+class Neighbor_graph
+{
+public:
+  typedef typename GeomTraits::FT FT;
+  typedef typename GeomTraits::Point_3 Point_3;
+
+  Neighbor_graph() = default;
+
+  // Row i lists the k nearest points of point i by increasing distance; the
+  // point itself comes first (points are distinct).  Returns false if the
+  // progress callback interrupted the search.
+  template <class ConcurrencyTag>
+  bool build(const std::vector<Point_3>& points, std::size_t k, Progress& progress)
+  {
+    typedef typename CGAL::Pointer_property_map<Point_3>::const_type Index_point_map;
+    typedef CGAL::Search_traits_3<GeomTraits> Base_traits;
+    typedef CGAL::Search_traits_adapter<std::uint32_t, Index_point_map, Base_traits> Traits;
+    typedef CGAL::Distance_adapter<std::uint32_t, Index_point_map,
+                                   CGAL::Euclidean_distance<Base_traits>> Distance;
+    typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Search;
+    typedef typename Search::Tree Tree;
+
+    m_k = std::min(k, points.size());
+    m_indices.assign(points.size() * m_k, 0);
+    Index_point_map point_of(points.data());
+    Tree tree(boost::counting_iterator<std::uint32_t>(0),
+              boost::counting_iterator<std::uint32_t>(std::uint32_t(points.size())),
+              typename Tree::Splitter(), Traits(point_of));
+    tree.template build<ConcurrencyTag>();
+    Distance distance(point_of);
+
+    std::vector<std::uint32_t> all(points.size());
+    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+    CGAL::for_each<ConcurrencyTag>(all, [&](std::uint32_t i) {
+      if (!progress.advance()) return false;
+      Search search(tree, points[i], unsigned(m_k), FT(0), true, distance);
+      std::uint32_t* row = &m_indices[std::size_t(i) * m_k];
+      std::size_t n = 0;
+      row[n++] = i;
+      for (auto it = search.begin(); it != search.end() && n < m_k; ++it)
+        if (it->first != i) row[n++] = it->first;
+      return true;
+    });
+    return !progress.interrupted();
+  }
+
+  std::size_t k() const { return m_k; }
+  std::size_t size() const { return m_k == 0 ? 0 : m_indices.size() / m_k; }
+  const std::uint32_t* neighbors(std::size_t i) const { return &m_indices[i * m_k]; }
+
+  // The average, over all points, of the mean distance to their `count`
+  // nearest points counting the point itself, as
+  // `CGAL::compute_average_spacing(points, count)` defines it.
+  FT average_spacing(const std::vector<Point_3>& points, std::size_t count = 6) const
+  {
+    count = std::min(count, m_k);
+    if (count < 2) return FT(0);
+    double sum = 0;
+    for (std::size_t i = 0; i < size(); ++i) {
+      double row = 0;
+      for (std::size_t j = 1; j < count; ++j)
+        row += std::sqrt(CGAL::to_double((points[i] - points[neighbors(i)[j]]).squared_length()));
+      sum += row / double(count);
+    }
+    return FT(sum / double(size()));
+  }
+
+private:
+  std::size_t m_k = 0;
+  std::vector<std::uint32_t> m_indices;
+};
+
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H

@@ -1,0 +1,98 @@
+// Consistent orientation of unoriented normals by propagation along a minimum
+// spanning tree of the k-neighbour graph (Hoppe et al. 1992, as in
+// `CGAL::mst_orient_normals`), reusing the graph that phase 1 already built.
+// Edge weights are 1 - |n_i . n_j|, so the orientation crosses between nearly
+// parallel normals first and reaches sharp creases last.  Each connected
+// component starts from its highest point (largest z), whose normal is made to
+// point towards +z: outward on a closed surface.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H
+#define CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H
+
+#include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <numeric>
+#include <queue>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+// Returns, for each point, +1 to keep its normal and -1 to flip it.  Points
+// whose normal is null (failed fits) keep +1 and carry no orientation.
+template <class GeomTraits>
+std::vector<signed char>
+orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points,
+                         const Neighbor_graph<GeomTraits>& graph,
+                         const std::vector<typename GeomTraits::Vector_3>& normals)
+{
+  const std::size_t n = points.size(), k = graph.k();
+  auto has_normal = [&](std::size_t i) { return normals[i].squared_length() > 0; };
+
+  // The k-neighbour relation is not symmetric: add the reverse edges so that
+  // every neighbour pair can be crossed both ways.
+  std::vector<std::uint32_t> reverse_start(n + 1, 0), reverse;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 1; j < k; ++j) ++reverse_start[graph.neighbors(i)[j] + 1];
+  std::partial_sum(reverse_start.begin(), reverse_start.end(), reverse_start.begin());
+  reverse.resize(reverse_start[n]);
+  {
+    std::vector<std::uint32_t> fill(reverse_start.begin(), reverse_start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 1; j < k; ++j) reverse[fill[graph.neighbors(i)[j]]++] = std::uint32_t(i);
+  }
+
+  std::vector<signed char> sign(n, 1);
+  std::vector<char> done(n, 0);
+  std::vector<std::uint32_t> by_height(n);
+  std::iota(by_height.begin(), by_height.end(), 0u);
+  std::sort(by_height.begin(), by_height.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return points[a].z() != points[b].z() ? points[a].z() > points[b].z() : a < b;
+  });
+
+  struct Edge
+  {
+    float weight;
+    std::uint32_t from, to;
+    bool operator>(const Edge& o) const
+    {
+      return weight != o.weight ? weight > o.weight : (to != o.to ? to > o.to : from > o.from);
+    }
+  };
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> heap;
+  auto push_edges = [&](std::uint32_t i) {
+    auto push = [&](std::uint32_t j) {
+      if (done[j] || !has_normal(j)) return;
+      const double c = CGAL::to_double(normals[i] * normals[j]);
+      heap.push(Edge{float(1.0 - std::abs(c)), i, j});
+    };
+    for (std::size_t j = 1; j < k; ++j) push(graph.neighbors(i)[j]);
+    for (std::uint32_t r = reverse_start[i]; r < reverse_start[i + 1]; ++r) push(reverse[r]);
+  };
+
+  for (std::uint32_t seed : by_height) {
+    if (done[seed] || !has_normal(seed)) continue;
+    done[seed] = 1;
+    sign[seed] = normals[seed].z() < 0 ? -1 : 1;
+    push_edges(seed);
+    while (!heap.empty()) {
+      const Edge e = heap.top();
+      heap.pop();
+      if (done[e.to]) continue;
+      done[e.to] = 1;
+      const double c = CGAL::to_double(normals[e.from] * normals[e.to]);
+      sign[e.to] = static_cast<signed char>(c < 0 ? -sign[e.from] : sign[e.from]);
+      push_edges(e.to);
+    }
+  }
+  return sign;
+}
+
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H

@@ -1,0 +1,48 @@
+// Candidate selection (end of phase 1): thresholds on the dominant curvature.
+#ifndef CGAL_FEATURE_CURVES_SELECT_FEATURE_CANDIDATES_H
+#define CGAL_FEATURE_CURVES_SELECT_FEATURE_CANDIDATES_H
+
+#include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/Principal_curvatures.h>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Labels each point by its dominant curvature k (`Principal_curvatures::feature_curvature()`):
+  a ridge candidate when k > `ridge_threshold`, a valley candidate when
+  k < `valley_threshold`, `Feature_type::NONE` otherwise or when the fit failed.
+  These are the thesis' `upper_bound` and `lower_bound`.
+
+  \param curvatures the output of `compute_principal_curvatures()`
+  \param ridge_threshold positive, or `+infinity` to find no ridges
+  \param valley_threshold negative, or `-infinity` to find no valleys
+  \throws Invalid_input_error when a threshold has the wrong sign or is NaN.
+*/
+template <class GeomTraits>
+std::vector<Feature_type>
+select_feature_candidates(const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                          double ridge_threshold, double valley_threshold)
+{
+  if (!(ridge_threshold > 0))
+    throw Invalid_input_error("ridge_threshold must be positive (or +infinity to find no ridges)");
+  if (!(valley_threshold < 0))
+    throw Invalid_input_error("valley_threshold must be negative (or -infinity to find no valleys)");
+  std::vector<Feature_type> labels(curvatures.size(), Feature_type::NONE);
+  for (std::size_t i = 0; i < curvatures.size(); ++i) {
+    if (!curvatures[i].valid) continue;
+    const double k = CGAL::to_double(curvatures[i].feature_curvature());
+    if (k > ridge_threshold) labels[i] = Feature_type::RIDGE;
+    else if (k < valley_threshold) labels[i] = Feature_type::VALLEY;
+  }
+  return labels;
+}
+
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_SELECT_FEATURE_CANDIDATES_H
