@@ -159,74 +159,84 @@ private:
     return ends;
   }
 
+  // Ends closer than this to a point count as reaching it; curves stop a
+  // little beside the exact crease, and near a tip that offset alone would
+  // otherwise decide the angle of the cone.
+  double tolerance() const { return m_settings.maximum_gap / 6; }
+
+  // Whether `target` lies in the cone of an end: within the gap, not behind
+  // it, and within the cone's angle or the lateral tolerance of the ray.
   bool in_cone(const End& e, const Point_3& target) const
   {
     const Vector_3 v = target - e.point;
     const double d = length(v);
     if (d > m_settings.maximum_gap) return false;
-    if (d <= 1e-9 * m_settings.maximum_gap) return true;
-    return CGAL::to_double(v * e.tangent) >= m_settings.cone_cosine * d;
+    const double along = CGAL::to_double(v * e.tangent);
+    if (along < -tolerance()) return false;
+    const double lateral = std::sqrt(std::max(0.0, d * d - along * along));
+    return lateral <= tolerance() || along >= m_settings.cone_cosine * d;
   }
 
-  // Where the rays of two ends meet, if they do within the gap and the cones.
-  bool meeting_point(const End& a, const End& b, Point_3& meeting) const
+  // The thesis' gap test: each end sees the other's tip inside its cone.
+  bool facing(const End& a, const End& b) const
+  {
+    return CGAL::to_double(a.tangent * b.tangent) < 0 && in_cone(a, b.point) && in_cone(b, a.point);
+  }
+
+  // Rays that meet (a corner): the points of closest approach of the two
+  // lines are close to each other, and lie inside both cones, ahead of both
+  // tips.  An end already at the meeting point says nothing by its direction,
+  // so it is left to `absorb_ends`.
+  bool converging(const End& a, const End& b) const
   {
     const double c = CGAL::to_double(a.tangent * b.tangent);
-    if (std::abs(c) > 0.94) { // (anti)parallel: only facing ends, met half-way
-      meeting = CGAL::midpoint(a.point, b.point);
-      return in_cone(a, b.point) && in_cone(b, a.point);
-    }
-    // Closest points of the two lines a.point + s a.t and b.point + r b.t.
+    if (std::abs(c) > 0.94) return false; // (anti)parallel: no single meeting point
     const Vector_3 w = a.point - b.point;
     const double d = CGAL::to_double(a.tangent * w), e = CGAL::to_double(b.tangent * w);
-    const double denominator = 1 - c * c;
-    const double s = (c * e - d) / denominator, r = (e - c * d) / denominator;
+    const double s = (c * e - d) / (1 - c * c), r = (e - c * d) / (1 - c * c);
+    const double ahead = 0.05 * m_settings.maximum_gap;
+    if (s < ahead || r < ahead) return false;
     const Point_3 on_a = a.point + s * a.tangent, on_b = b.point + r * b.tangent;
-    const double miss = length(on_a - on_b);
-    meeting = CGAL::midpoint(on_a, on_b);
-    return miss <= 0.5 * m_settings.maximum_gap && in_cone(a, meeting) && in_cone(b, meeting);
+    const Point_3 meeting = CGAL::midpoint(on_a, on_b);
+    return length(on_a - on_b) <= 2 * tolerance() && in_cone(a, meeting) && in_cone(b, meeting);
   }
 
-  // The point nearest to the rays of `ends` (least squares, slightly pulled
-  // towards their tips so that (anti)parallel rays have one answer).
+  // The point nearest to the lines of `ends` in the least-squares sense.  Two
+  // facing ends (nearly parallel lines) meet half-way between their tips.
   Point_3 junction_point(const std::vector<End>& ends) const
   {
-    double A[3][3] = {{0}}, rhs[3] = {0, 0, 0};
-    const double pull = 0.05;
+    Vector_3 centroid(0, 0, 0);
+    for (const End& e : ends) centroid = centroid + (e.point - CGAL::ORIGIN);
+    const Point_3 tips = CGAL::ORIGIN + centroid / double(ends.size());
+    if (ends.size() == 2 && std::abs(CGAL::to_double(ends[0].tangent * ends[1].tangent)) > 0.94)
+      return tips;
+
+    std::array<double, 6> A = {0, 0, 0, 0, 0, 0}; // upper triangle, row by row
+    double rhs[3] = {0, 0, 0};
     for (const End& e : ends) {
       const double t[3] = {CGAL::to_double(e.tangent.x()), CGAL::to_double(e.tangent.y()),
                            CGAL::to_double(e.tangent.z())};
       const double p[3] = {CGAL::to_double(e.point.x()), CGAL::to_double(e.point.y()),
                            CGAL::to_double(e.point.z())};
-      for (int i = 0; i < 3; ++i)
+      for (int i = 0, m = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
-          const double m = (i == j ? 1.0 + pull : 0.0) - t[i] * t[j];
-          A[i][j] += m;
-          rhs[i] += m * p[j];
+          const double a = (i == j ? 1.0 : 0.0) - t[i] * t[j];
+          if (j >= i) A[m++] += a;
+          rhs[i] += a * p[j];
         }
     }
-    // Cramer's rule on the symmetric positive definite 3x3 system.
-    auto det3 = [](const double M[3][3]) {
-      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-             M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-    };
-    const double det = det3(A);
-    double x[3];
-    for (int col = 0; col < 3; ++col) {
-      double M[3][3];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) M[i][j] = j == col ? rhs[i] : A[i][j];
-      x[col] = det3(M) / det;
-    }
-    const Point_3 junction(x[0], x[1], x[2]);
+    const double a00 = A[0], a01 = A[1], a02 = A[2], a11 = A[3], a12 = A[4], a22 = A[5];
+    const double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22, c02 = a01 * a12 - a02 * a11;
+    const double det = a00 * c00 + a01 * c01 + a02 * c02;
+    const double trace = a00 + a11 + a22;
+    // Lines all nearly parallel: no meeting point; use the tips.
+    if (!(det > 1e-6 * trace * trace * trace)) return tips;
+    const double c11 = a00 * a22 - a02 * a02, c12 = a01 * a02 - a00 * a12, c22 = a00 * a11 - a01 * a01;
+    const Point_3 junction((c00 * rhs[0] + c01 * rhs[1] + c02 * rhs[2]) / det,
+                           (c01 * rhs[0] + c11 * rhs[1] + c12 * rhs[2]) / det,
+                           (c02 * rhs[0] + c12 * rhs[1] + c22 * rhs[2]) / det);
     for (const End& e : ends)
-      if (!(length(junction - e.point) <= m_settings.maximum_gap)) {
-        // Rays that do not converge: fall back to the centroid of the tips.
-        Vector_3 sum(0, 0, 0);
-        for (const End& f : ends) sum = sum + (f.point - CGAL::ORIGIN);
-        return CGAL::ORIGIN + sum / double(ends.size());
-      }
+      if (!(length(junction - e.point) <= m_settings.maximum_gap)) return tips;
     return junction;
   }
 
@@ -263,8 +273,7 @@ private:
           if (ends[a].curve == ends[b].curve &&
               polyline_length(m_polylines[ends[a].curve]) < 2 * m_settings.maximum_gap)
             return; // a short curve does not close on itself
-          Point_3 meeting;
-          if (meeting_point(ends[a], ends[b], meeting))
+          if (facing(ends[a], ends[b]) || converging(ends[a], ends[b]))
             pairs.push_back({length(ends[a].point - ends[b].point), a, b});
         });
     }
@@ -294,14 +303,51 @@ private:
       ++joined;
     }
 
+    std::vector<std::vector<std::size_t>> clusters;
+    std::vector<Point_3> points;
     for (std::size_t r = 0; r < ends.size(); ++r) {
       if (root(r) != r || members[r].size() < 2) continue;
       std::vector<End> cluster;
       for (std::size_t i : members[r]) cluster.push_back(ends[i]);
-      const Point_3 j = junction_point(cluster);
-      for (const End& e : cluster) move_end(e.curve, e.at_back, j);
+      clusters.push_back(members[r]);
+      points.push_back(junction_point(cluster));
     }
+    std::vector<char> clustered(ends.size(), 0);
+    for (const auto& c : clusters)
+      for (std::size_t i : c) clustered[i] = 1;
+    joined += absorb_ends(ends, clustered, clusters, points);
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      for (std::size_t i : clusters[c]) move_end(ends[i].curve, ends[i].at_back, points[c]);
     return joined;
+  }
+
+  // An end left alone that points at a junction (the junction inside its
+  // cone) joins it; so does an end whose tip already lies there, whose
+  // direction the pair tests could not judge.
+  std::size_t absorb_ends(const std::vector<End>& ends, const std::vector<char>& clustered,
+                          std::vector<std::vector<std::size_t>>& clusters,
+                          const std::vector<Point_3>& points) const
+  {
+    std::size_t absorbed = 0;
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+      if (clustered[i]) continue;
+      std::size_t best = clusters.size();
+      double best_distance = m_settings.maximum_gap;
+      for (std::size_t c = 0; c < clusters.size(); ++c) {
+        const double d = length(points[c] - ends[i].point);
+        const bool same_curve = std::any_of(clusters[c].begin(), clusters[c].end(),
+                                            [&](std::size_t j) { return ends[j].curve == ends[i].curve; });
+        if (d <= best_distance && !same_curve && in_cone(ends[i], points[c])) {
+          best = c;
+          best_distance = d;
+        }
+      }
+      if (best < clusters.size()) {
+        clusters[best].push_back(i);
+        ++absorbed;
+      }
+    }
+    return absorbed;
   }
 
   bool acceptable_cluster(const std::vector<End>& ends, const std::vector<std::size_t>& cluster) const
@@ -353,7 +399,9 @@ private:
     };
     std::vector<Split> splits;
     for (const End& e : free_ends()) {
-      if (end_count[key(e.point)] != 1) continue;
+      // A stub shorter than the gap it would bridge is no evidence of a branch.
+      if (end_count[key(e.point)] != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
+        continue;
       double best = m_settings.maximum_gap;
       Split found{0, 0, 0, e.point, 0, false};
       bool any = false;
@@ -367,6 +415,12 @@ private:
         double s = l2 > 0 ? CGAL::to_double((e.point - p) * seg) / l2 : 0;
         s = std::min(1.0, std::max(0.0, s));
         const Point_3 x = p + s * seg;
+        // Near the free end of the target it is a meeting of ends, which
+        // step 1 judged; joining there would bypass its tests.
+        const Polyline& target = m_polylines[c];
+        if (!is_closed(target) && (length(x - target.front()) < m_settings.maximum_gap ||
+                                   length(x - target.back()) < m_settings.maximum_gap))
+          return;
         const double d = length(x - e.point);
         if (d < best && in_cone(e, x)) {
           best = d;
@@ -597,7 +651,7 @@ private:
   \cgalNamedParamsBegin
     \cgalParamNBegin{neighbor_radius} \cgalParamDescription{omega, the unit of the defaults below;
       needed unless both `maximum_gap_length` and `minimum_curve_length` are given} \cgalParamNEnd
-    \cgalParamNBegin{maximum_gap_length} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{maximum_gap_length} \cgalParamDefault{4 omega} \cgalParamNEnd
     \cgalParamNBegin{gap_cone_angle} \cgalParamDescription{xi, degrees, in (0, 90)} \cgalParamDefault{30} \cgalParamNEnd
     \cgalParamNBegin{join_t_junctions} \cgalParamDefault{true} \cgalParamNEnd
     \cgalParamNBegin{minimum_curve_length}

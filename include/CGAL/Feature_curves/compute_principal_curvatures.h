@@ -35,6 +35,9 @@ struct Fit_settings
 
   static std::size_t coefficients(std::size_t degree) { return (degree + 1) * (degree + 2) / 2; }
   std::size_t points_needed() const { return coefficients(degree_fitting); }
+  // The neighbour graph also serves the average spacing, which needs 6
+  // neighbours besides the point itself.
+  std::size_t graph_size() const { return std::max<std::size_t>(number_of_neighbors, 7); }
 
   template <class NP>
   static Fit_settings from(const NP& np)
@@ -114,7 +117,7 @@ bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
   out.assign(points.size(), Principal_curvatures<GeomTraits>());
   std::vector<std::uint32_t> all(points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  const std::size_t k = graph.k();
+  const std::size_t k = std::min(graph.k(), settings.number_of_neighbors);
 
   CGAL::for_each<ConcurrencyTag>(all, [&](std::uint32_t i) {
     if (!progress.advance()) return false;
@@ -265,7 +268,7 @@ compute_principal_curvatures(const PointRange& points,
   internal::Neighbor_graph<GT> graph;
   std::vector<Principal_curvatures<GT>> unique;
   progress.start_step(input.unique_points.size(), 0.0, 0.4);
-  if (!graph.template build<ConcurrencyTag>(input.unique_points, settings.number_of_neighbors, progress))
+  if (!graph.template build<ConcurrencyTag>(input.unique_points, settings.graph_size(), progress))
     return {};
   progress.start_step(input.unique_points.size(), 0.4, 0.95);
   if (!internal::fit_jets<ConcurrencyTag>(input.unique_points, graph, settings, progress, unique))

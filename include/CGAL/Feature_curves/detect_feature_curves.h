@@ -102,11 +102,11 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
     \cgalParamNBegin{ridge_threshold} \cgalParamDescription{upper_bound, > 0} \cgalParamDefault{0.5 / omega} \cgalParamNEnd
     \cgalParamNBegin{valley_threshold} \cgalParamDescription{lower_bound, < 0} \cgalParamDefault{-0.5 / omega} \cgalParamNEnd
     \cgalParamNBegin{neighborhood_policy} \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`} \cgalParamNEnd
-    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min} \cgalParamDefault{0.6} \cgalParamNEnd
-    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{1.5 omega} \cgalParamNEnd
-    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c} \cgalParamDefault{0.4} \cgalParamNEnd
+    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min} \cgalParamDefault{0.75} \cgalParamNEnd
+    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c} \cgalParamDefault{0.5} \cgalParamNEnd
     \cgalParamNBegin{gap_cone_angle} \cgalParamDescription{xi, degrees} \cgalParamDefault{30} \cgalParamNEnd
-    \cgalParamNBegin{maximum_gap_length} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{maximum_gap_length} \cgalParamDefault{4 omega} \cgalParamNEnd
     \cgalParamNBegin{join_t_junctions} \cgalParamDefault{true} \cgalParamNEnd
     \cgalParamNBegin{minimum_curve_length} \cgalParamDefault{3 omega} \cgalParamNEnd
     \cgalParamNBegin{callback}
@@ -168,7 +168,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
     internal::Phase_timer timer(stats.phase_seconds[0]);
     internal::Neighbor_graph<GT> graph;
     progress.start_step(pts.size(), 0.0, 0.3);
-    if (!graph.template build<ConcurrencyTag>(pts, fit.number_of_neighbors, progress)) return interrupted();
+    if (!graph.template build<ConcurrencyTag>(pts, fit.graph_size(), progress)) return interrupted();
     stats.average_spacing = CGAL::to_double(graph.average_spacing(pts));
     const double omega = internal::neighbor_radius(np, stats.average_spacing);
     stats.neighbor_radius = omega;

@@ -105,7 +105,7 @@ double standalone_neighbor_radius(const std::vector<typename GeomTraits::Point_3
   const auto input = read_input_points<GeomTraits>(points, CGAL::Identity_property_map<typename GeomTraits::Point_3>());
   Neighbor_graph<GeomTraits> graph;
   Progress silent;
-  graph.template build<CGAL::Sequential_tag>(input.unique_points, 6, silent);
+  graph.template build<CGAL::Sequential_tag>(input.unique_points, 7, silent);
   return neighbor_radius(np, CGAL::to_double(graph.average_spacing(input.unique_points)));
 }
 
@@ -140,9 +140,9 @@ void check_sizes(std::size_t n, const Curvatures& curvatures, const Labels& labe
     \cgalParamNBegin{neighbor_radius}
       \cgalParamDescription{omega} \cgalParamDefault{`neighbor_radius_factor` (2.5) times the average spacing}
     \cgalParamNEnd
-    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{1.5 omega} \cgalParamNEnd
-    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c, in (0, 1]} \cgalParamDefault{0.4} \cgalParamNEnd
-    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min, in [0, 1]} \cgalParamDefault{0.6} \cgalParamNEnd
+    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c, in (0, 1]} \cgalParamDefault{0.5} \cgalParamNEnd
+    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min, in [0, 1]} \cgalParamDefault{0.75} \cgalParamNEnd
     \cgalParamNBegin{callback} \cgalParamDescription{progress; `false` stops and returns an empty vector} \cgalParamNEnd
   \cgalNamedParamsEnd
 

@@ -25,8 +25,10 @@ namespace internal {
 // along the feature direction (the direction of least curvature, along the
 // ridge) in both senses.  Each step goes omega ahead, takes the centroid of the
 // feature points there whose direction agrees with the curve's, and follows
-// their mean direction.  Points near the curve are marked as used, and a curve
-// stops where no unused feature point lies ahead.
+// their mean direction.  Points near each vertex are marked with the time of
+// the step; a curve goes on while the points ahead are unmarked or were marked
+// in its last steps, so it stops where the feature points end or where an
+// earlier curve (or its own start, on a closed curve) already passed.
 template <class GeomTraits>
 class Curve_grower
 {
@@ -43,7 +45,7 @@ public:
                const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
                const std::vector<Feature_type>& features, double neighbor_radius)
     : m_points(points), m_curvatures(curvatures), m_features(features), m_radius(neighbor_radius),
-      m_used(points.size(), 0)
+      m_stamp(points.size(), 0)
   {}
 
   void grow(Feature_type type, Feature_curve_network<GeomTraits>& out)
@@ -66,9 +68,11 @@ public:
     });
 
     for (std::uint32_t seed : members) {
-      if (m_used[seed]) continue;
+      if (m_stamp[seed] != 0) continue;
       std::vector<Point_3> polyline = grow_from(seed);
-      if (polyline.size() >= 2) {
+      // A seed that grows by less than two steps is a stray feature point
+      // beside a curve already grown, not a curve.
+      if (polyline.size() >= 3) {
         out.polylines.push_back(std::move(polyline));
         out.types.push_back(type);
       }
@@ -84,10 +88,10 @@ private:
   struct Local_line
   {
     Vector_3 position_sum = Vector_3(0, 0, 0), direction_sum = Vector_3(0, 0, 0);
-    std::size_t count = 0, unused = 0;
+    std::size_t count = 0, open = 0; // aligned points; those not passed by an earlier curve
   };
 
-  Local_line local_line(const Point_3& center, const Vector_3& axis) const
+  Local_line local_line(const Point_3& center, const Vector_3& axis, std::size_t recent = 0) const
   {
     Local_line line;
     m_grid->for_each_in_ball(center, m_radius, [&](std::size_t j) {
@@ -97,20 +101,23 @@ private:
       line.position_sum = line.position_sum + (m_points[j] - center);
       line.direction_sum = line.direction_sum + (c < 0 ? -t : t);
       ++line.count;
-      if (!m_used[j]) ++line.unused;
+      if (m_stamp[j] == 0 || m_stamp[j] >= recent) ++line.open;
     });
     return line;
   }
 
   // Marks the points that a curve vertex at `center` with direction `axis`
-  // accounts for: aligned points within omega, any point within omega / 2.
-  void mark_used(const Point_3& center, const Vector_3& axis)
+  // accounts for (aligned points within omega, any point within omega / 2)
+  // with the time of this step.
+  void mark(const Point_3& center, const Vector_3& axis)
   {
+    ++m_clock;
     const double half2 = 0.25 * m_radius * m_radius;
     m_grid->for_each_in_ball(center, m_radius, [&](std::size_t j) {
+      if (m_stamp[j] != 0) return;
       if (std::abs(CGAL::to_double(direction(std::uint32_t(j)) * axis)) >= alignment_cosine ||
           CGAL::to_double((m_points[j] - center).squared_length()) <= half2)
-        m_used[j] = 1;
+        m_stamp[j] = m_clock;
     });
   }
 
@@ -131,8 +138,8 @@ private:
       const Vector_3 offset = around.position_sum / double(around.count);
       start = start + (offset - (offset * t) * t);
     }
-    mark_used(start, t);
-    m_used[seed] = 1;
+    mark(start, t);
+    if (m_stamp[seed] == 0) m_stamp[seed] = m_clock;
 
     std::vector<Point_3> backward = march(start, -t), forward = march(start, t);
     std::vector<Point_3> polyline(backward.rbegin(), backward.rend());
@@ -144,24 +151,20 @@ private:
   std::vector<Point_3> march(Point_3 current, Vector_3 heading)
   {
     std::vector<Point_3> vertices;
-    // Every step marks at least one more point, so this bound is never the
-    // reason to stop on a well-formed input; it only guards the loop.
+    const std::size_t start_clock = m_clock + 1;
+    // Each step advances by at least omega / 4 over points marked at most two
+    // steps before, so the march ends; this bound only guards the loop.
     for (std::size_t step = 0; step < m_points.size(); ++step) {
       const Point_3 probe = current + m_radius * heading;
-      const Local_line ahead = local_line(probe, heading);
-      if (ahead.unused == 0) break;
+      const std::size_t recent = std::max(start_clock, m_clock > 2 ? m_clock - 2 : std::size_t(1));
+      const Local_line ahead = local_line(probe, heading, recent);
+      if (ahead.open == 0) break;
       const Point_3 next = probe + ahead.position_sum / double(ahead.count);
       const Vector_3 chord = next - current;
       if (CGAL::to_double(chord * heading) < 0.25 * m_radius) break;
       const Vector_3 new_heading = normalized(normalized(ahead.direction_sum) + normalized(chord));
       if (CGAL::to_double(new_heading * heading) < turn_cosine) break;
-      // Consume the aligned points around the probe as well, so that the
-      // loop advances even when the centroid falls short of them.
-      m_grid->for_each_in_ball(probe, m_radius, [&](std::size_t j) {
-        if (std::abs(CGAL::to_double(direction(std::uint32_t(j)) * heading)) >= alignment_cosine)
-          m_used[j] = 1;
-      });
-      mark_used(next, new_heading);
+      mark(next, new_heading);
       vertices.push_back(next);
       current = next;
       heading = new_heading;
@@ -173,7 +176,8 @@ private:
   const std::vector<Principal_curvatures<GeomTraits>>& m_curvatures;
   const std::vector<Feature_type>& m_features;
   double m_radius;
-  std::vector<char> m_used;
+  std::vector<std::size_t> m_stamp; // 0: not yet passed by a curve
+  std::size_t m_clock = 0;
   const Point_grid<GeomTraits>* m_grid = nullptr;
 };
 

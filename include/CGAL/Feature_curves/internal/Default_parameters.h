@@ -21,13 +21,19 @@ struct Default_parameters
   // Curvature thresholds, as multiples of 1 / omega.
   static constexpr double ridge_threshold_factor = 0.5;
   static constexpr double valley_threshold_factor = -0.5;
-  // Phase 2: delta = 1.5 omega (the thesis' choice), ellipsoid axes c * delta.
-  static constexpr double correlation_radius_factor = 1.5;
-  static constexpr double ellipsoid_ratio = 0.4;
-  static constexpr double correlation_threshold = 0.6;
+  // Phase 2: delta = 3 omega and c = 0.5, so that the ellipsoid is wider than
+  // the band of candidates along a crease (a band then measures about 0.9)
+  // while a patch of candidates clipped by it measures (1 - c^2) / (1 + c^2)
+  // = 0.6; sigma_min lies between.  (The thesis' delta = 1.5 omega is for its
+  // omega, the radius of the fit, which is larger than this package's.)
+  static constexpr double correlation_radius_factor = 3.0;
+  static constexpr double ellipsoid_ratio = 0.5;
+  static constexpr double correlation_threshold = 0.75;
   // Phase 4.
   static constexpr double gap_cone_angle_degrees = 30.0;
-  static constexpr double maximum_gap_factor = 3.0;
+  // Curves stop short of corners, where no direction is dominant: the gap
+  // reaches 4 omega.
+  static constexpr double maximum_gap_factor = 4.0;
   static constexpr double minimum_curve_length_factor = 3.0;
 };
 

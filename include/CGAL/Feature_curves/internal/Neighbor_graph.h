@@ -75,19 +75,19 @@ public:
   std::size_t size() const { return m_k == 0 ? 0 : m_indices.size() / m_k; }
   const std::uint32_t* neighbors(std::size_t i) const { return &m_indices[i * m_k]; }
 
-  // The average, over all points, of the mean distance to their `count`
-  // nearest points counting the point itself, as
-  // `CGAL::compute_average_spacing(points, count)` defines it.
+  // The average, over all points, of the distances to their `count` nearest
+  // other points and to themselves (zero), as
+  // `CGAL::compute_average_spacing(points, count)` defines it (for k > count).
   FT average_spacing(const std::vector<Point_3>& points, std::size_t count = 6) const
   {
-    count = std::min(count, m_k);
-    if (count < 2) return FT(0);
+    count = std::min(count, m_k - 1);
+    if (count < 1) return FT(0);
     double sum = 0;
     for (std::size_t i = 0; i < size(); ++i) {
       double row = 0;
-      for (std::size_t j = 1; j < count; ++j)
+      for (std::size_t j = 1; j <= count; ++j)
         row += std::sqrt(CGAL::to_double((points[i] - points[neighbors(i)[j]]).squared_length()));
-      sum += row / double(count);
+      sum += row / double(count + 1);
     }
     return FT(sum / double(size()));
   }
