@@ -23,6 +23,8 @@ struct Detection_statistics
   std::size_t t_junctions = 0;     ///< phase 4: ends joined to the inside of a curve
   std::size_t short_curves_removed = 0; ///< phase 4: isolated curves shorter than the minimum
   double average_spacing = 0;      ///< of the distinct points
+  double noise = 0;                ///< estimated standard deviation of the noise
+  std::size_t number_of_neighbors = 0; ///< k of the jet fits, as used
   double neighbor_radius = 0;      ///< omega, as used
   double ridge_threshold = 0;      ///< as used
   double valley_threshold = 0;     ///< as used

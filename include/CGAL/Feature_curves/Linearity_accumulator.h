@@ -73,13 +73,20 @@ public:
     axis = {vectors[6], vectors[7], vectors[8]};
   }
 
-  /// (l1 - l2) / (l1 + l2), or 0 for fewer than two distinct points.
+  /// (l1 - l2) / (l1 + l2), or 0 when the points do not spread (fewer than
+  /// two distinct points, up to the rounding of their coordinates).
   FT linearity() const
   {
     double l1, l2;
     std::array<double, 3> axis;
     principal_spread(l1, l2, axis);
-    return l1 + l2 > 0 ? FT((l1 - l2) / (l1 + l2)) : FT(0);
+    if (m_count < 2) return FT(0);
+    // E[x x] - mean^2 loses the digits that the coordinates (relative to the
+    // origin) carry: a spread below that rounding is no spread.
+    const double n = double(m_count);
+    const double magnitude = (m_products[0] + m_products[3] + m_products[5]) / n;
+    if (!(l1 > 1e-12 * magnitude) || !(l1 + l2 > 0)) return FT(0);
+    return FT((l1 - l2) / (l1 + l2));
   }
 
 private:

@@ -4,9 +4,11 @@
 
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/internal/Default_parameters.h>
 #include <CGAL/Feature_curves/internal/Input_points.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
+#include <CGAL/Feature_curves/internal/Quadric_jet_fitter.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
 #include <CGAL/Feature_curves/parameters.h>
 
@@ -29,7 +31,14 @@ namespace internal {
 // Settings of phase 1, read from a named-parameter pack and checked.
 struct Fit_settings
 {
-  std::size_t number_of_neighbors = 24;
+  static constexpr std::size_t default_neighbors = 24;
+  // Noise (in average spacings) up to which the default k suffices; above it
+  // k grows in proportion, up to `maximum_adaptive_neighbors`.
+  static constexpr double noise_for_default_neighbors = 0.1;
+  static constexpr std::size_t maximum_adaptive_neighbors = 256;
+
+  std::size_t number_of_neighbors = default_neighbors;
+  bool adaptive = true; // k not given: chosen from the estimated noise
   std::size_t degree_fitting = 2;
   std::size_t degree_monge = 2;
 
@@ -45,7 +54,9 @@ struct Fit_settings
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     Fit_settings s;
-    const double k = double(choose_parameter(get_parameter(np, internal_np::number_of_neighbors), 24));
+    const double k = double(choose_parameter(get_parameter(np, internal_np::number_of_neighbors),
+                                             double(default_neighbors)));
+    s.adaptive = CGAL::parameters::is_default_parameter<NP, internal_np::number_of_neighbors_t>::value;
     const double d = double(choose_parameter(get_parameter(np, CGAL::internal_np::degree_fitting), 2));
     const double m = double(choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), 2));
     if (!(d >= 2 && d <= 4 && d == std::floor(d)))
@@ -103,39 +114,100 @@ bool is_finite(const Principal_curvatures<GeomTraits>& c)
          ok(c.d_max) && ok(c.d_min) && ok(c.normal);
 }
 
-// Fits a jet at every point to its k nearest neighbours with
-// `CGAL::Monge_via_jet_fitting`.  Normals are left as the fit gives them.
-// A neighbourhood whose points are (nearly) collinear gives no surface: the
-// point gets `valid == false`.
-template <class ConcurrencyTag, class GeomTraits>
-bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
-              const Neighbor_graph<GeomTraits>& graph, const Fit_settings& settings,
-              Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
+// The package's curvatures from a degree-2 jet (CGAL's convention, normal n
+// kept), as `from_monge_form` does for CGAL's Monge form.
+template <class GeomTraits>
+Principal_curvatures<GeomTraits> from_quadric_jet(const Quadric_jet& jet)
+{
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  auto vector = [](const std::array<double, 3>& v) { return Vector_3(v[0], v[1], v[2]); };
+  Principal_curvatures<GeomTraits> c;
+  c.k_max = -jet.k2;
+  c.k_min = -jet.k1;
+  c.d_max = vector(jet.d2);
+  c.d_min = -vector(jet.d1);
+  c.normal = vector(jet.n);
+  c.valid = true;
+  return c;
+}
+
+// A neighbourhood whose points are (nearly) collinear has no tangent plane.
+// The bound is well above the rounding of the eigenvalues of exactly collinear
+// points (about 1e-9 of the largest), and well below any real strip of a
+// surface (its width would be a thousandth of its length).
+inline bool has_tangent_plane(double pca_largest, double pca_middle)
+{
+  return pca_middle > 1e-6 * pca_largest;
+}
+
+// Fits a jet at point i to its k nearest neighbours (itself first): the
+// package's own degree-2 fitter by default, `CGAL::Monge_via_jet_fitting` for
+// higher degrees.  `residual` receives the fit's RMS residual (degree 2 only).
+template <class GeomTraits>
+Principal_curvatures<GeomTraits> fit_jet_at(std::size_t i, const std::vector<typename GeomTraits::Point_3>& points,
+                                            const Neighbor_graph<GeomTraits>& graph, std::size_t k,
+                                            const Fit_settings& settings, double* residual = nullptr)
 {
   typedef typename GeomTraits::Point_3 Point_3;
-  typedef CGAL::Monge_via_jet_fitting<GeomTraits> Fitter;
+  const std::uint32_t* row = graph.neighbors(i);
+  Principal_curvatures<GeomTraits> c;
+  if (settings.degree_fitting == 2 && settings.degree_monge == 2) {
+    const Quadric_jet jet = fit_quadric_jet(k, [&](std::size_t j) -> const Point_3& { return points[row[j]]; });
+    if (!jet.valid || !has_tangent_plane(jet.pca_largest, jet.pca_middle)) return c;
+    if (residual) *residual = jet.residual;
+    c = from_quadric_jet<GeomTraits>(jet);
+  } else {
+    thread_local std::vector<Point_3> neighborhood;
+    neighborhood.clear();
+    for (std::size_t j = 0; j < k; ++j) neighborhood.push_back(points[row[j]]);
+    CGAL::Monge_via_jet_fitting<GeomTraits> fitter;
+    const auto monge = fitter(neighborhood.begin(), neighborhood.end(), settings.degree_fitting,
+                              settings.degree_monge);
+    if (!has_tangent_plane(CGAL::to_double(fitter.pca_basis(0).first),
+                           CGAL::to_double(fitter.pca_basis(1).first)))
+      return c;
+    c = from_monge_form<GeomTraits>(monge);
+  }
+  if (!is_finite(c)) return Principal_curvatures<GeomTraits>();
+  return c;
+}
+
+// Fits a jet at every point.  Normals are left as the fits give them.
+template <class ConcurrencyTag, class GeomTraits>
+bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
+              const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
+              Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
+{
   out.assign(points.size(), Principal_curvatures<GeomTraits>());
   std::vector<std::uint32_t> all(points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  const std::size_t k = std::min(graph.k(), settings.number_of_neighbors);
-
   CGAL::for_each<ConcurrencyTag>(all, [&](std::uint32_t i) {
     if (!progress.advance()) return false;
-    thread_local std::vector<Point_3> neighborhood;
-    neighborhood.clear();
-    for (std::size_t j = 0; j < k; ++j) neighborhood.push_back(points[graph.neighbors(i)[j]]);
-    Fitter fitter;
-    const auto monge = fitter(neighborhood.begin(), neighborhood.end(), settings.degree_fitting,
-                              settings.degree_monge);
-    // Collinear or coincident neighbourhoods have no tangent plane.
-    const double l0 = CGAL::to_double(fitter.pca_basis(0).first);
-    const double l1 = CGAL::to_double(fitter.pca_basis(1).first);
-    if (!(l1 > 1e-12 * l0)) return true;
-    Principal_curvatures<GeomTraits> c = from_monge_form<GeomTraits>(monge);
-    if (is_finite(c)) out[i] = c;
+    out[i] = fit_jet_at(i, points, graph, k, settings);
     return true;
   });
   return !progress.interrupted();
+}
+
+// The noise of the cloud: the median RMS residual of degree-2 fits to the
+// default neighbourhoods of up to 4000 evenly spread points, scaled for the
+// six fitted coefficients.  On clean surfaces it is the (tiny) third-order
+// misfit; creases are too few to move the median.
+template <class GeomTraits>
+double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
+                      const Neighbor_graph<GeomTraits>& graph, std::size_t k)
+{
+  Fit_settings quadric;
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 4000);
+  std::vector<double> residuals;
+  for (std::size_t i = 0; i < points.size(); i += step) {
+    double r = -1;
+    fit_jet_at(i, points, graph, k, quadric, &r);
+    if (r >= 0) residuals.push_back(r);
+  }
+  if (residuals.empty()) return 0;
+  std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+  return residuals[residuals.size() / 2] * std::sqrt(double(k) / double(k - 6));
 }
 
 // Orients the normals of `curvatures`: along `reference` normals when given
@@ -158,6 +230,75 @@ void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
   const std::vector<signed char> sign = orient_normals_along_mst(points, graph, normals);
   for (std::size_t i = 0; i < curvatures.size(); ++i)
     if (sign[i] < 0) flip_orientation(curvatures[i]);
+}
+
+// Phase 1 on distinct points: the neighbour graph, the average spacing, the
+// noise, the number of neighbours, and the oriented curvatures.
+template <class GeomTraits>
+struct Curvature_estimate
+{
+  Neighbor_graph<GeomTraits> graph;
+  std::vector<Principal_curvatures<GeomTraits>> curvatures;
+  double average_spacing = 0;
+  double noise = 0;                    // estimated standard deviation, model units
+  std::size_t number_of_neighbors = 0; // k of the fits
+};
+
+// The number of neighbours for a cloud whose noise is `noise`: the default
+// up to 0.1 spacings, then in proportion to the noise (the curvature noise of
+// a quadric fit then stays below that of a clean cloud with the default).
+inline std::size_t adapted_neighbors(const Fit_settings& settings, double noise, double spacing)
+{
+  if (!settings.adaptive) return settings.number_of_neighbors;
+  const double ratio = spacing > 0 ? noise / spacing / Fit_settings::noise_for_default_neighbors : 0;
+  if (!(ratio > 1)) return Fit_settings::default_neighbors;
+  return std::size_t(std::min(double(Fit_settings::maximum_adaptive_neighbors),
+                              std::round(double(Fit_settings::default_neighbors) * ratio)));
+}
+
+template <class ConcurrencyTag, class GeomTraits>
+bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points, const Fit_settings& settings,
+                         const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
+                         double begin, double end, Curvature_estimate<GeomTraits>& out)
+{
+  const std::size_t n = points.size();
+  const double span = end - begin;
+  const std::size_t first_k = settings.adaptive ? Fit_settings::default_neighbors : settings.number_of_neighbors;
+  progress.start_step(n, begin, begin + 0.3 * span);
+  if (!out.graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress))
+    return false;
+  out.average_spacing = CGAL::to_double(out.graph.average_spacing(points));
+  out.noise = estimate_noise(points, out.graph, std::min(first_k, out.graph.k()));
+  const std::size_t k = adapted_neighbors(settings, out.noise, out.average_spacing);
+  if (k > out.graph.k() && out.graph.k() < n) {
+    progress.start_step(n, begin + 0.3 * span, begin + 0.5 * span);
+    if (!out.graph.template build<ConcurrencyTag>(points, k, progress)) return false;
+  }
+  out.number_of_neighbors = std::min(k, out.graph.k());
+  progress.start_step(n, begin + 0.5 * span, begin + 0.95 * span);
+  if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, progress, out.curvatures))
+    return false;
+  orient_curvatures(points, out.graph, reference, out.curvatures);
+  return progress.report(end);
+}
+
+// omega as the pipeline chooses it, for a phase function called on its own:
+// the named parameter, or the default from the spacing and the noise of the
+// distinct points.
+template <class GeomTraits, class NP>
+double standalone_neighbor_radius(const std::vector<typename GeomTraits::Point_3>& points, const NP& np)
+{
+  if (!CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
+    return neighbor_radius(np, 0.0);
+  const auto input = read_input_points<GeomTraits>(points, CGAL::Identity_property_map<typename GeomTraits::Point_3>());
+  const Fit_settings settings = Fit_settings::from(np);
+  Neighbor_graph<GeomTraits> graph;
+  Progress silent;
+  graph.template build<CGAL::Sequential_tag>(input.unique_points, Fit_settings::default_neighbors, silent);
+  const double spacing = CGAL::to_double(graph.average_spacing(input.unique_points));
+  const double noise = estimate_noise(input.unique_points, graph, graph.k());
+  return neighbor_radius(np, spacing, double(adapted_neighbors(settings, noise, spacing)) /
+                                        double(Fit_settings::default_neighbors));
 }
 
 // Reads the user's normals (one per input point) onto the distinct points.
@@ -227,7 +368,12 @@ bool range_has_normals(const CGAL::Point_set_3<P, V>& ps) { return ps.has_normal
         of the neighbour graph, the highest point's normal pointing to +z.}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
-    \cgalParamNBegin{number_of_neighbors} \cgalParamDefault{24} \cgalParamNEnd
+    \cgalParamNBegin{number_of_neighbors}
+      \cgalParamDescription{k, the points of each fit, the point itself included}
+      \cgalParamDefault{24, raised on noisy clouds: with the noise estimated as sigma
+        (median residual of the fits) and the average spacing s, k = 24 sigma / (0.1 s) when
+        sigma > 0.1 s, at most 256}
+    \cgalParamNEnd
     \cgalParamNBegin{degree_fitting} \cgalParamDefault{2} \cgalParamNEnd
     \cgalParamNBegin{degree_monge} \cgalParamDefault{2} \cgalParamNEnd
     \cgalParamNBegin{callback}
@@ -265,16 +411,12 @@ compute_principal_curvatures(const PointRange& points,
       reference = internal::read_reference_normals<GT>(points, Helper::get_normal_map(points, np), input);
   }
 
-  internal::Neighbor_graph<GT> graph;
-  std::vector<Principal_curvatures<GT>> unique;
-  progress.start_step(input.unique_points.size(), 0.0, 0.4);
-  if (!graph.template build<ConcurrencyTag>(input.unique_points, settings.graph_size(), progress))
+  internal::Curvature_estimate<GT> estimate;
+  if (!internal::estimate_curvatures<ConcurrencyTag>(input.unique_points, settings,
+                                                      reference.empty() ? nullptr : &reference, progress, 0.0,
+                                                      1.0, estimate))
     return {};
-  progress.start_step(input.unique_points.size(), 0.4, 0.95);
-  if (!internal::fit_jets<ConcurrencyTag>(input.unique_points, graph, settings, progress, unique))
-    return {};
-  internal::orient_curvatures(input.unique_points, graph, reference.empty() ? nullptr : &reference, unique);
-  if (!progress.report(1.0)) return {};
+  const std::vector<Principal_curvatures<GT>>& unique = estimate.curvatures;
 
   std::vector<Principal_curvatures<GT>> result(input.input_size());
   for (std::size_t i = 0; i < result.size(); ++i) result[i] = unique[input.unique_index[i]];

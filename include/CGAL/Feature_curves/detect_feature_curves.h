@@ -159,26 +159,28 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
     return empty;
   };
 
-  // Phase 1: neighbours, spacing, jets, orientation, candidates.
+  // Phase 1: neighbours, spacing, noise, jets, orientation, candidates.
   std::vector<Principal_curvatures<GT>> curvatures;
   std::vector<Feature_type> candidates;
   internal::Correlation_settings correlation;
   internal::Chaining_settings chaining;
   {
     internal::Phase_timer timer(stats.phase_seconds[0]);
-    internal::Neighbor_graph<GT> graph;
-    progress.start_step(pts.size(), 0.0, 0.3);
-    if (!graph.template build<ConcurrencyTag>(pts, fit.graph_size(), progress)) return interrupted();
-    stats.average_spacing = CGAL::to_double(graph.average_spacing(pts));
-    const double omega = internal::neighbor_radius(np, stats.average_spacing);
+    internal::Curvature_estimate<GT> estimate;
+    if (!internal::estimate_curvatures<ConcurrencyTag>(pts, fit, reference.empty() ? nullptr : &reference,
+                                                        progress, 0.0, 0.9, estimate))
+      return interrupted();
+    stats.average_spacing = estimate.average_spacing;
+    stats.noise = estimate.noise;
+    stats.number_of_neighbors = estimate.number_of_neighbors;
+    const double omega = internal::neighbor_radius(
+      np, stats.average_spacing,
+      double(estimate.number_of_neighbors) / double(internal::Fit_settings::default_neighbors));
     stats.neighbor_radius = omega;
     internal::curvature_thresholds(np, omega, stats.ridge_threshold, stats.valley_threshold);
     correlation = internal::Correlation_settings::from(np, omega);
     chaining = internal::Chaining_settings::from(np, omega);
-
-    progress.start_step(pts.size(), 0.3, 0.9);
-    if (!internal::fit_jets<ConcurrencyTag>(pts, graph, fit, progress, curvatures)) return interrupted();
-    internal::orient_curvatures(pts, graph, reference.empty() ? nullptr : &reference, curvatures);
+    curvatures = std::move(estimate.curvatures);
     candidates = select_feature_candidates(curvatures, stats.ridge_threshold, stats.valley_threshold);
     for (Feature_type t : candidates) stats.candidates += t != Feature_type::NONE;
   }

@@ -6,6 +6,7 @@
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Oriented_ellipsoid_neighborhood.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/compute_principal_curvatures.h>
 #include <CGAL/Feature_curves/internal/Default_parameters.h>
 #include <CGAL/Feature_curves/internal/Input_points.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
@@ -93,20 +94,6 @@ std::vector<typename GeomTraits::Point_3> copy_points(const PointRange& range, P
   }
   if (points.empty()) throw Invalid_input_error("the input point range is empty");
   return points;
-}
-
-// omega for a phase function called on its own: the named parameter, or
-// kappa times the average spacing of the distinct points.
-template <class GeomTraits, class NP>
-double standalone_neighbor_radius(const std::vector<typename GeomTraits::Point_3>& points, const NP& np)
-{
-  if (!CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
-    return neighbor_radius(np, 0.0);
-  const auto input = read_input_points<GeomTraits>(points, CGAL::Identity_property_map<typename GeomTraits::Point_3>());
-  Neighbor_graph<GeomTraits> graph;
-  Progress silent;
-  graph.template build<CGAL::Sequential_tag>(input.unique_points, 7, silent);
-  return neighbor_radius(np, CGAL::to_double(graph.average_spacing(input.unique_points)));
 }
 
 template <class Curvatures, class Labels>

@@ -54,9 +54,11 @@ double length_parameter(const NP& np, Tag tag, double fallback, const char* name
                                name);
 }
 
-// omega: the named parameter `neighbor_radius`, else kappa * spacing.
+// omega: the named parameter `neighbor_radius`, else kappa * spacing, grown
+// with the radius of the fits when noise raised their number of neighbours
+// above the default (the band of candidates widens with that radius).
 template <class NP>
-double neighbor_radius(const NP& np, double average_spacing)
+double neighbor_radius(const NP& np, double average_spacing, double neighbors_ratio = 1.0)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -70,7 +72,7 @@ double neighbor_radius(const NP& np, double average_spacing)
     throw Invalid_input_error("neighbor_radius_factor must be positive and finite");
   if (!(average_spacing > 0))
     throw Invalid_input_error("the points have no spacing (all coincide): pass neighbor_radius");
-  return kappa * average_spacing;
+  return kappa * average_spacing * std::sqrt(std::max(1.0, neighbors_ratio));
 }
 
 } // namespace internal

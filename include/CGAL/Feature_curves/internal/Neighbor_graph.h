@@ -1,19 +1,13 @@
-// The k nearest neighbours of every point, found once with CGAL's orthogonal
-// k-neighbour search and kept for the fit, the normal orientation and the
-// average spacing.
+// The k nearest neighbours of every point, found once (exact search, the same
+// neighbours as CGAL's orthogonal k-neighbour search) and kept for the fit,
+// the normal orientation and the average spacing.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
 #define CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
 
 #include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Feature_curves/internal/Kd_tree.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
-#include <CGAL/Kd_tree.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/for_each.h>
-#include <CGAL/property_map.h>
-
-#include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -39,33 +33,20 @@ public:
   template <class ConcurrencyTag>
   bool build(const std::vector<Point_3>& points, std::size_t k, Progress& progress)
   {
-    typedef typename CGAL::Pointer_property_map<Point_3>::const_type Index_point_map;
-    typedef CGAL::Search_traits_3<GeomTraits> Base_traits;
-    typedef CGAL::Search_traits_adapter<std::uint32_t, Index_point_map, Base_traits> Traits;
-    typedef CGAL::Distance_adapter<std::uint32_t, Index_point_map,
-                                   CGAL::Euclidean_distance<Base_traits>> Distance;
-    typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Search;
-    typedef typename Search::Tree Tree;
-
     m_k = std::min(k, points.size());
     m_indices.assign(points.size() * m_k, 0);
-    Index_point_map point_of(points.data());
-    Tree tree(boost::counting_iterator<std::uint32_t>(0),
-              boost::counting_iterator<std::uint32_t>(std::uint32_t(points.size())),
-              typename Tree::Splitter(), Traits(point_of));
-    tree.template build<ConcurrencyTag>();
-    Distance distance(point_of);
-
-    std::vector<std::uint32_t> all(points.size());
-    for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-    CGAL::for_each<ConcurrencyTag>(all, [&](std::uint32_t i) {
+    const Kd_tree tree(points);
+    CGAL::for_each<ConcurrencyTag>(tree.order(), [&](std::uint32_t i) {
       if (!progress.advance()) return false;
-      Search search(tree, points[i], unsigned(m_k), FT(0), true, distance);
+      thread_local std::vector<Kd_tree::Neighbor> best;
+      thread_local std::vector<std::uint32_t> found;
+      const Point_3& p = points[i];
+      tree.nearest({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, m_k, best, found);
       std::uint32_t* row = &m_indices[std::size_t(i) * m_k];
       std::size_t n = 0;
       row[n++] = i;
-      for (auto it = search.begin(); it != search.end() && n < m_k; ++it)
-        if (it->first != i) row[n++] = it->first;
+      for (std::size_t j = 0; j < found.size() && n < m_k; ++j)
+        if (found[j] != i) row[n++] = found[j];
       return true;
     });
     return !progress.interrupted();

@@ -22,14 +22,17 @@ namespace Feature_curves {
 namespace internal {
 
 // Returns, for each point, +1 to keep its normal and -1 to flip it.  Points
-// whose normal is null (failed fits) keep +1 and carry no orientation.
+// whose normal is null (failed fits) keep +1 and carry no orientation.  Only
+// the nearest `max_degree` neighbours of each point are used: the tree needs
+// local links only, and large k (noisy clouds) would make it costly.
 template <class GeomTraits>
 std::vector<signed char>
 orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points,
                          const Neighbor_graph<GeomTraits>& graph,
-                         const std::vector<typename GeomTraits::Vector_3>& normals)
+                         const std::vector<typename GeomTraits::Vector_3>& normals,
+                         std::size_t max_degree = 16)
 {
-  const std::size_t n = points.size(), k = graph.k();
+  const std::size_t n = points.size(), k = std::min(graph.k(), max_degree + 1);
   auto has_normal = [&](std::size_t i) { return normals[i].squared_length() > 0; };
 
   // The k-neighbour relation is not symmetric: add the reverse edges so that

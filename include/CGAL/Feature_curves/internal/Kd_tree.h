@@ -1,0 +1,171 @@
+// Exact k-nearest-neighbour queries on a static point set, without allocation
+// per query: a kd-tree split at medians of the widest axis, small leaves with
+// their points stored contiguously, and a bounded sorted list of the best.  It returns the
+// same neighbours as CGAL's `Orthogonal_k_neighbor_search` (exact search),
+// with ties broken by index so that the result never depends on traversal
+// order or thread; it is several times faster for the k of this package.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
+#define CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+class Kd_tree
+{
+public:
+  // (squared distance, index): ordered lexicographically, so ties go to the
+  // smaller index.
+  typedef std::pair<double, std::uint32_t> Neighbor;
+
+  template <class Point_3>
+  explicit Kd_tree(const std::vector<Point_3>& points)
+  {
+    const std::size_t n = points.size();
+    m_coordinates.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      m_coordinates[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()),
+                          CGAL::to_double(points[i].z())};
+    m_order.resize(n);
+    std::iota(m_order.begin(), m_order.end(), 0u);
+    m_nodes.reserve(2 * (n / leaf_size + 1));
+    if (n > 0) build(0, std::uint32_t(n));
+    // Leaf points stored in tree order, for locality.
+    m_sorted.resize(n);
+    for (std::size_t i = 0; i < n; ++i) m_sorted[i] = m_coordinates[m_order[i]];
+    m_coordinates.clear();
+    m_coordinates.shrink_to_fit();
+  }
+
+  // The k nearest points of `query` (itself included when it is a point of
+  // the set), sorted by increasing distance, written to `out` (resized to
+  // min(k, n)).  `best` is scratch space, reused between calls.
+  void nearest(const std::array<double, 3>& query, std::size_t k, std::vector<Neighbor>& best,
+               std::vector<std::uint32_t>& out) const
+  {
+    best.clear();
+    k = std::min(k, m_order.size());
+    out.clear();
+    if (k == 0) return;
+    std::array<double, 3> offsets = {0, 0, 0};
+    search(0, query, k, best, offsets, 0.0);
+    for (const Neighbor& nb : best) out.push_back(nb.second);
+  }
+
+  // The points in the order of the leaves: queries in this order reuse the
+  // cache from one to the next.
+  const std::vector<std::uint32_t>& order() const { return m_order; }
+
+private:
+  static constexpr std::uint32_t leaf_size = 12;
+  static constexpr std::uint32_t no_child = std::numeric_limits<std::uint32_t>::max();
+
+  struct Node
+  {
+    std::uint32_t begin, end;   // range of m_order
+    std::uint32_t left, right;  // children, no_child for a leaf
+    int axis;
+    double split;
+  };
+
+  std::uint32_t build(std::uint32_t begin, std::uint32_t end)
+  {
+    const std::uint32_t id = std::uint32_t(m_nodes.size());
+    m_nodes.push_back(Node{begin, end, no_child, no_child, 0, 0.0});
+    if (end - begin <= leaf_size) return id;
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (std::uint32_t i = begin; i < end; ++i)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], m_coordinates[m_order[i]][a]);
+        hi[a] = std::max(hi[a], m_coordinates[m_order[i]][a]);
+      }
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+    if (!(hi[axis] > lo[axis])) return id; // all coincide: keep as a leaf
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    std::nth_element(m_order.begin() + begin, m_order.begin() + middle, m_order.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) {
+                       const double ca = m_coordinates[a][axis], cb = m_coordinates[b][axis];
+                       return ca != cb ? ca < cb : a < b;
+                     });
+    const double split = m_coordinates[m_order[middle]][axis];
+    const std::uint32_t left = build(begin, middle);
+    const std::uint32_t right = build(middle, end);
+    Node& node = m_nodes[id];
+    node.left = left;
+    node.right = right;
+    node.axis = axis;
+    node.split = split;
+    return id;
+  }
+
+  // `best` is kept sorted (insertion is cheaper than a heap for these k).
+  static void offer(const Neighbor& candidate, std::size_t k, std::vector<Neighbor>& best)
+  {
+    if (best.size() == k) {
+      if (!(candidate < best.back())) return;
+      best.pop_back();
+    }
+    std::size_t i = best.size();
+    best.push_back(candidate);
+    while (i > 0 && candidate < best[i - 1]) {
+      best[i] = best[i - 1];
+      --i;
+    }
+    best[i] = candidate;
+  }
+
+  // `offsets[a]`: how far the query lies outside the cell of the node along
+  // axis a; `cell_distance2`, their sum of squares, is a lower bound of the
+  // squared distances of the node's points (the incremental bound of Arya and
+  // Mount).
+  void search(std::uint32_t id, const std::array<double, 3>& q, std::size_t k, std::vector<Neighbor>& best,
+              std::array<double, 3>& offsets, double cell_distance2) const
+  {
+    const Node& node = m_nodes[id];
+    if (node.left == no_child) {
+      for (std::uint32_t i = node.begin; i < node.end; ++i) {
+        const std::array<double, 3>& p = m_sorted[i];
+        const double dx = p[0] - q[0], dy = p[1] - q[1], dz = p[2] - q[2];
+        offer(Neighbor(dx * dx + dy * dy + dz * dz, m_order[i]), k, best);
+      }
+      return;
+    }
+    const double delta = q[node.axis] - node.split;
+    const std::uint32_t near = delta < 0 ? node.left : node.right;
+    const std::uint32_t far = delta < 0 ? node.right : node.left;
+    search(near, q, k, best, offsets, cell_distance2);
+    const double old_offset = offsets[node.axis];
+    const double far_distance2 = cell_distance2 - old_offset * old_offset + delta * delta;
+    // Visit the far side if it may hold a point closer than (or as close as,
+    // for ties by index) the current k-th.
+    if (best.size() < k || far_distance2 <= best.back().first) {
+      offsets[node.axis] = delta;
+      search(far, q, k, best, offsets, far_distance2);
+      offsets[node.axis] = old_offset;
+    }
+  }
+
+  std::vector<std::array<double, 3>> m_coordinates; // by input index, during the build only
+  std::vector<std::array<double, 3>> m_sorted;      // by tree order
+  std::vector<std::uint32_t> m_order;               // tree order -> input index
+  std::vector<Node> m_nodes;
+};
+
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
