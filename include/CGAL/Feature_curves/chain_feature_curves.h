@@ -34,18 +34,15 @@ struct Chaining_settings
   template <class NP>
   static Chaining_settings from(const NP& np, double omega)
   {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
     Chaining_settings s;
     s.maximum_gap = length_parameter(np, internal_np::maximum_gap_length,
                                      Default_parameters::maximum_gap_factor * omega, "maximum_gap_length");
-    const double xi = double(choose_parameter(get_parameter(np, internal_np::gap_cone_angle),
-                                              Default_parameters::gap_cone_angle_degrees));
+    const double xi = parameter_value(np, internal_np::gap_cone_angle, Default_parameters::gap_cone_angle_degrees);
     if (!(xi > 0 && xi < 90)) throw Invalid_input_error("gap_cone_angle must be in (0, 90) degrees");
     s.cone_cosine = std::cos(xi * 3.14159265358979323846 / 180.0);
-    s.join_t_junctions = choose_parameter(get_parameter(np, internal_np::join_t_junctions), true);
-    s.minimum_length = double(choose_parameter(get_parameter(np, internal_np::minimum_curve_length),
-                                               Default_parameters::minimum_curve_length_factor * omega));
+    s.join_t_junctions = parameter_value(np, internal_np::join_t_junctions, true);
+    s.minimum_length = parameter_value(np, internal_np::minimum_curve_length,
+                                       Default_parameters::minimum_curve_length_factor * omega);
     if (!(s.minimum_length >= 0) || !std::isfinite(s.minimum_length))
       throw Invalid_input_error("minimum_curve_length must be a non-negative finite length");
     return s;
@@ -665,14 +662,13 @@ template <class GeomTraits, class NP = CGAL::parameters::Default_named_parameter
 void chain_feature_curves(Feature_curve_network<GeomTraits>& curves,
                           const NP& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::is_default_parameter;
   if (curves.types.size() != curves.polylines.size())
     throw Invalid_input_error("chain_feature_curves: one type per polyline is needed");
   double omega = 0;
-  const bool needs_omega = is_default_parameter<NP, internal_np::maximum_gap_length_t>::value ||
-                           is_default_parameter<NP, internal_np::minimum_curve_length_t>::value;
+  const bool needs_omega = !internal::parameter_given(np, internal_np::maximum_gap_length) ||
+                           !internal::parameter_given(np, internal_np::minimum_curve_length);
   if (needs_omega) {
-    if (is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
+    if (!internal::parameter_given(np, CGAL::internal_np::neighbor_radius))
       throw Invalid_input_error("chain_feature_curves needs neighbor_radius, or both maximum_gap_length "
                                 "and minimum_curve_length");
     omega = internal::neighbor_radius(np, 0.0);

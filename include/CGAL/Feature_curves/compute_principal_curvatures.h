@@ -51,14 +51,11 @@ struct Fit_settings
   template <class NP>
   static Fit_settings from(const NP& np)
   {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
     Fit_settings s;
-    const double k = double(choose_parameter(get_parameter(np, internal_np::number_of_neighbors),
-                                             double(default_neighbors)));
-    s.adaptive = CGAL::parameters::is_default_parameter<NP, internal_np::number_of_neighbors_t>::value;
-    const double d = double(choose_parameter(get_parameter(np, CGAL::internal_np::degree_fitting), 2));
-    const double m = double(choose_parameter(get_parameter(np, CGAL::internal_np::degree_monge), 2));
+    const double k = parameter_value(np, internal_np::number_of_neighbors, double(default_neighbors));
+    s.adaptive = !parameter_given(np, internal_np::number_of_neighbors);
+    const double d = parameter_value(np, CGAL::internal_np::degree_fitting, 2.0);
+    const double m = parameter_value(np, CGAL::internal_np::degree_monge, 2.0);
     if (!(d >= 2 && d <= 4 && d == std::floor(d)))
       throw Invalid_input_error("degree_fitting must be an integer in [2, 4]");
     if (!(m >= 2 && m <= d && m == std::floor(m)))
@@ -288,8 +285,7 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
 template <class GeomTraits, class NP>
 double standalone_neighbor_radius(const std::vector<typename GeomTraits::Point_3>& points, const NP& np)
 {
-  if (!CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
-    return neighbor_radius(np, 0.0);
+  if (parameter_given(np, CGAL::internal_np::neighbor_radius)) return neighbor_radius(np, 0.0);
   const auto input = read_input_points<GeomTraits>(points, CGAL::Identity_property_map<typename GeomTraits::Point_3>());
   const Fit_settings settings = Fit_settings::from(np);
   Neighbor_graph<GeomTraits> graph;

@@ -40,12 +40,8 @@ private:
 template <class NP>
 void curvature_thresholds(const NP& np, double omega, double& ridge, double& valley)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  ridge = double(choose_parameter(get_parameter(np, internal_np::ridge_threshold),
-                                  Default_parameters::ridge_threshold_factor / omega));
-  valley = double(choose_parameter(get_parameter(np, internal_np::valley_threshold),
-                                   Default_parameters::valley_threshold_factor / omega));
+  ridge = parameter_value(np, internal_np::ridge_threshold, Default_parameters::ridge_threshold_factor / omega);
+  valley = parameter_value(np, internal_np::valley_threshold, Default_parameters::valley_threshold_factor / omega);
   if (!(ridge > 0)) throw Invalid_input_error("ridge_threshold must be positive (+infinity: no ridges)");
   if (!(valley < 0)) throw Invalid_input_error("valley_threshold must be negative (-infinity: no valleys)");
 }

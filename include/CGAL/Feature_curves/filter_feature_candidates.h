@@ -35,17 +35,13 @@ struct Correlation_settings
   template <class NP>
   static Correlation_settings from(const NP& np, double omega)
   {
-    using CGAL::parameters::choose_parameter;
-    using CGAL::parameters::get_parameter;
     Correlation_settings s;
     s.neighbor_radius = omega;
     s.radius = length_parameter(np, internal_np::correlation_radius,
                                 Default_parameters::correlation_radius_factor * omega, "correlation_radius");
-    s.ratio = double(choose_parameter(get_parameter(np, internal_np::ellipsoid_ratio),
-                                      Default_parameters::ellipsoid_ratio));
+    s.ratio = parameter_value(np, internal_np::ellipsoid_ratio, Default_parameters::ellipsoid_ratio);
     if (!(s.ratio > 0 && s.ratio <= 1)) throw Invalid_input_error("ellipsoid_ratio must be in (0, 1]");
-    s.threshold = double(choose_parameter(get_parameter(np, internal_np::correlation_threshold),
-                                          Default_parameters::correlation_threshold));
+    s.threshold = parameter_value(np, internal_np::correlation_threshold, Default_parameters::correlation_threshold);
     if (!(s.threshold >= 0 && s.threshold <= 1))
       throw Invalid_input_error("correlation_threshold must be in [0, 1]");
     return s;

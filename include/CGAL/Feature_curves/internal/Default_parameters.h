@@ -5,6 +5,7 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_DEFAULT_PARAMETERS_H
 
 #include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/internal/Parameter_value.h>
 #include <CGAL/Feature_curves/parameters.h>
 
 #include <cmath>
@@ -48,10 +49,8 @@ inline double check_positive_length(double value, const char* name)
 template <class NP, class Tag>
 double length_parameter(const NP& np, Tag tag, double fallback, const char* name)
 {
-  if (CGAL::parameters::is_default_parameter<NP, Tag>::value) return fallback;
-  return check_positive_length(double(CGAL::parameters::choose_parameter(
-                                 CGAL::parameters::get_parameter(np, tag), fallback)),
-                               name);
+  if (!parameter_given(np, tag)) return fallback;
+  return check_positive_length(parameter_value(np, tag, fallback), name);
 }
 
 // omega: the named parameter `neighbor_radius`, else kappa * spacing, grown
@@ -60,14 +59,10 @@ double length_parameter(const NP& np, Tag tag, double fallback, const char* name
 template <class NP>
 double neighbor_radius(const NP& np, double average_spacing, double neighbors_ratio = 1.0)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  if (!CGAL::parameters::is_default_parameter<NP, CGAL::internal_np::neighbor_radius_t>::value)
-    return check_positive_length(
-      double(choose_parameter(get_parameter(np, CGAL::internal_np::neighbor_radius), 1.0)),
-      "neighbor_radius");
-  const double kappa = double(choose_parameter(get_parameter(np, internal_np::neighbor_radius_factor),
-                                               Default_parameters::neighbor_radius_factor));
+  if (parameter_given(np, CGAL::internal_np::neighbor_radius))
+    return check_positive_length(parameter_value(np, CGAL::internal_np::neighbor_radius, 1.0), "neighbor_radius");
+  const double kappa = parameter_value(np, internal_np::neighbor_radius_factor,
+                                       Default_parameters::neighbor_radius_factor);
   if (!(kappa > 0) || !std::isfinite(kappa))
     throw Invalid_input_error("neighbor_radius_factor must be positive and finite");
   if (!(average_spacing > 0))

@@ -1,0 +1,437 @@
+// Tests of tools/feature_curves/Options.h, the parser of the feature_curves tool.
+#include "Options.h"
+
+#include <CGAL/Feature_curves/compute_principal_curvatures.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace feature_curves_tool;
+
+Options parse(const std::vector<std::string>& arguments) { return parse_command_line(arguments); }
+
+// The message of the Usage_error that `f` throws ("" if none).
+std::string usage_error(const std::function<void()>& f)
+{
+  try {
+    f();
+  } catch (const Usage_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string command_line_error(const std::vector<std::string>& arguments)
+{
+  return usage_error([&] { parse(arguments); });
+}
+
+std::string configuration_error(const std::string& text)
+{
+  return usage_error([&] { parse_configuration(text, "test.cfg"); });
+}
+
+bool same(const Parameters& a, const Parameters& b)
+{
+  return a.number_of_neighbors == b.number_of_neighbors && a.neighbor_radius == b.neighbor_radius &&
+         a.neighbor_radius_factor == b.neighbor_radius_factor && a.ridge_threshold == b.ridge_threshold &&
+         a.valley_threshold == b.valley_threshold && a.correlation_threshold == b.correlation_threshold &&
+         a.correlation_radius == b.correlation_radius && a.ellipsoid_ratio == b.ellipsoid_ratio &&
+         a.gap_cone_angle == b.gap_cone_angle && a.maximum_gap_length == b.maximum_gap_length &&
+         a.minimum_curve_length == b.minimum_curve_length && a.degree_fitting == b.degree_fitting &&
+         a.degree_monge == b.degree_monge && a.heuristic == b.heuristic &&
+         a.join_t_junctions == b.join_t_junctions;
+}
+
+bool unset(const Parameters& p) { return same(p, Parameters()); }
+
+// One value for every parameter option, and what it must set.
+struct Case
+{
+  std::vector<std::string> names; // the option and its alias
+  std::string value;              // "" for a flag
+  std::function<bool(const Parameters&)> check;
+};
+
+std::vector<Case> every_parameter()
+{
+  return {
+    {{"--neighbors"}, "30", [](const Parameters& p) { return p.number_of_neighbors == 30; }},
+    {{"--degree-fitting"}, "3", [](const Parameters& p) { return p.degree_fitting == 3; }},
+    {{"--degree-monge"}, "3", [](const Parameters& p) { return p.degree_monge == 3; }},
+    {{"--kappa"}, "3.5", [](const Parameters& p) { return p.neighbor_radius_factor == 3.5; }},
+    {{"--radius"}, "0.25", [](const Parameters& p) { return p.neighbor_radius == 0.25; }},
+    {{"--upper-bound", "--ridge-threshold"}, "12.5", [](const Parameters& p) { return p.ridge_threshold == 12.5; }},
+    {{"--lower-bound", "--valley-threshold"}, "-7", [](const Parameters& p) { return p.valley_threshold == -7; }},
+    {{"--heuristic"}, "incremental", [](const Parameters& p) { return p.heuristic == Heuristic::INCREMENTAL; }},
+    {{"--sigma", "--correlation-threshold"}, "0.75",
+     [](const Parameters& p) { return p.correlation_threshold == 0.75; }},
+    {{"--delta", "--correlation-radius"}, "1e-2", [](const Parameters& p) { return p.correlation_radius == 0.01; }},
+    {{"--ellipsoid-ratio"}, "0.3", [](const Parameters& p) { return p.ellipsoid_ratio == 0.3; }},
+    {{"--xi", "--gap-cone-angle"}, "20", [](const Parameters& p) { return p.gap_cone_angle == 20; }},
+    {{"--max-gap"}, "4", [](const Parameters& p) { return p.maximum_gap_length == 4; }},
+    {{"--min-length"}, "0", [](const Parameters& p) { return p.minimum_curve_length == 0; }},
+    {{"--join-tees"}, "", [](const Parameters& p) { return p.join_t_junctions == true; }},
+    {{"--no-join-tees"}, "", [](const Parameters& p) { return p.join_t_junctions == false; }},
+  };
+}
+
+TEST(FeatureCurvesOptions, TheCasesCoverTheTable)
+{
+  std::size_t names = 0;
+  for (const Case& c : every_parameter()) names += c.names.size();
+  std::size_t table = 0;
+  for (const Parameter_option& o : parameter_options()) table += o.alias ? 2 : 1;
+  EXPECT_EQ(names, table);
+  EXPECT_EQ(every_parameter().size(), parameter_options().size());
+}
+
+TEST(FeatureCurvesOptions, EveryParameterOptionSetsItsParameter)
+{
+  for (const Case& c : every_parameter())
+    for (const std::string& name : c.names) {
+      SCOPED_TRACE(name);
+      std::vector<std::string> arguments = {"in.xyz", name};
+      if (!c.value.empty()) arguments.push_back(c.value);
+      const Options o = parse(arguments);
+      EXPECT_TRUE(c.check(o.parameters));
+      EXPECT_EQ(o.input, "in.xyz");
+      if (!c.value.empty()) {
+        // The --name=value form gives the same.
+        const Options inline_form = parse({"in.xyz", name + "=" + c.value});
+        EXPECT_TRUE(same(inline_form.parameters, o.parameters));
+      } else {
+        EXPECT_NE(command_line_error({name + "=1"}).find("takes no value"), std::string::npos);
+      }
+    }
+}
+
+TEST(FeatureCurvesOptions, OnlyTheGivenParameterIsSet)
+{
+  const Options o = parse({"--kappa", "2", "x.xyz"});
+  Parameters expected;
+  expected.neighbor_radius_factor = 2.0;
+  EXPECT_TRUE(same(o.parameters, expected));
+  EXPECT_TRUE(unset(parse({"x.xyz", "-o", "y"}).parameters));
+}
+
+TEST(FeatureCurvesOptions, ToolOptions)
+{
+  const Options o = parse({"-o", "out.polylines.txt", "--types", "t.txt", "--config", "c.cfg", "--sequential",
+                           "in.ply"});
+  EXPECT_EQ(o.input, "in.ply");
+  EXPECT_EQ(o.output, "out.polylines.txt");
+  EXPECT_EQ(o.types_output, "t.txt");
+  EXPECT_EQ(o.config_file, "c.cfg");
+  EXPECT_TRUE(o.sequential);
+  EXPECT_FALSE(o.help);
+  EXPECT_EQ(parse({"--output=a b.txt"}).output, "a b.txt");
+  EXPECT_FALSE(parse({}).sequential);
+  EXPECT_TRUE(parse({"-h"}).help);
+  EXPECT_TRUE(parse({"--help"}).help);
+  EXPECT_NO_THROW(check_complete(parse({"--help"})));
+}
+
+TEST(FeatureCurvesOptions, ParsingReadsNoFile)
+{
+  // --config only records the name; main.cpp reads the file.
+  EXPECT_EQ(parse({"--config", "/no/such/file.cfg"}).config_file, "/no/such/file.cfg");
+  EXPECT_EQ(parse({"/no/such/input.xyz"}).input, "/no/such/input.xyz");
+}
+
+TEST(FeatureCurvesOptions, ValuesMayStartWithADash)
+{
+  EXPECT_EQ(parse({"--lower-bound", "-3"}).parameters.valley_threshold, -3.0);
+  EXPECT_EQ(parse({"-o", "-weird"}).output, "-weird");
+  EXPECT_EQ(parse({"--", "-input.xyz"}).input, "-input.xyz");
+  EXPECT_EQ(parse({"-"}).input, "-");
+}
+
+TEST(FeatureCurvesOptions, LaterOccurrencesWin)
+{
+  const Options o = parse({"--kappa", "2", "--kappa", "3", "--no-join-tees", "--join-tees", "-o", "a", "-o", "b"});
+  EXPECT_EQ(o.parameters.neighbor_radius_factor, 3.0);
+  EXPECT_EQ(o.parameters.join_t_junctions, true);
+  EXPECT_EQ(o.output, "b");
+}
+
+TEST(FeatureCurvesOptions, HeuristicNames)
+{
+  EXPECT_EQ(parse({"--heuristic", "ellipsoid"}).parameters.heuristic, Heuristic::ELLIPSOID);
+  EXPECT_EQ(parse({"--heuristic", "pca"}).parameters.heuristic, Heuristic::ELLIPSOID);
+  EXPECT_EQ(parse({"--heuristic", "PCA"}).parameters.heuristic, Heuristic::ELLIPSOID);
+  EXPECT_EQ(parse({"--heuristic", "incremental"}).parameters.heuristic, Heuristic::INCREMENTAL);
+  for (const char* bad : {"sphere", "", "pca2", "ellipsoid "}) {
+    SCOPED_TRACE(bad);
+    EXPECT_NE(command_line_error({"--heuristic", bad}).find("is not a heuristic"), std::string::npos);
+  }
+}
+
+TEST(FeatureCurvesOptions, NumbersAreStrict)
+{
+  EXPECT_EQ(parse({"--kappa", "+2.5"}).parameters.neighbor_radius_factor, 2.5);
+  EXPECT_EQ(parse({"--kappa", ".5"}).parameters.neighbor_radius_factor, 0.5);
+  EXPECT_EQ(parse({"--kappa", "5E-1"}).parameters.neighbor_radius_factor, 0.5);
+  EXPECT_EQ(parse({"--kappa", "-0"}).parameters.neighbor_radius_factor, 0.0); // the library refuses it
+  struct Bad
+  {
+    const char* value;
+    const char* message;
+  };
+  const Bad bad[] = {{"1e400", "'1e400' is out of range"}, {"-1e400", "out of range"},
+                     {"nan", "'nan' is not finite"},        {"inf", "'inf' is not finite"},
+                     {"-infinity", "not finite"},           {"3x", "'3x' is not a number"},
+                     {"", "missing value"},                 {" 1", "not a number"},
+                     {"1 ", "not a number"},                {"0x10", "not a number"},
+                     {"1,5", "not a number"},               {"--", "not a number"},
+                     {"++1", "not a number"},               {"e5", "not a number"}};
+  for (const Bad& b : bad) {
+    SCOPED_TRACE(b.value);
+    const std::string error = command_line_error({"--kappa", b.value});
+    EXPECT_NE(error.find("option --kappa: "), std::string::npos) << error;
+    EXPECT_NE(error.find(b.message), std::string::npos) << error;
+  }
+  for (const char* name : {"--radius", "--sigma", "--delta", "--ellipsoid-ratio", "--xi", "--max-gap",
+                           "--min-length"})
+    EXPECT_NE(command_line_error({name, "inf"}).find("not finite"), std::string::npos) << name;
+}
+
+TEST(FeatureCurvesOptions, ThresholdsAcceptInfinity)
+{
+  // The library documents +inf (no ridges) and -inf (no valleys).
+  EXPECT_EQ(parse({"--upper-bound", "inf"}).parameters.ridge_threshold, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(parse({"--lower-bound", "-inf"}).parameters.valley_threshold, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(parse({"--ridge-threshold", "infinity"}).parameters.ridge_threshold,
+            std::numeric_limits<double>::infinity());
+  EXPECT_NE(command_line_error({"--upper-bound", "nan"}).find("not finite"), std::string::npos);
+  EXPECT_NE(command_line_error({"--upper-bound", "1e400"}).find("out of range"), std::string::npos);
+}
+
+TEST(FeatureCurvesOptions, IntegersAreStrict)
+{
+  EXPECT_EQ(parse({"--neighbors", "-5"}).parameters.number_of_neighbors, -5); // the library refuses it
+  EXPECT_EQ(parse({"--neighbors", "+12"}).parameters.number_of_neighbors, 12);
+  for (const char* bad : {"12.5", "1e2", "24.0", "x", "", "99999999999999999999"}) {
+    SCOPED_TRACE(bad);
+    for (const char* name : {"--neighbors", "--degree-fitting", "--degree-monge"})
+      EXPECT_NE(command_line_error({name, bad}).find(std::string("option ") + name + ": "), std::string::npos);
+  }
+  EXPECT_NE(command_line_error({"--neighbors", "12.5"}).find("expected an integer"), std::string::npos);
+}
+
+TEST(FeatureCurvesOptions, UsageErrors)
+{
+  EXPECT_NE(command_line_error({"--frobnicate"}).find("unknown option '--frobnicate'"), std::string::npos);
+  EXPECT_NE(command_line_error({"-x"}).find("unknown option '-x'"), std::string::npos);
+  EXPECT_NE(command_line_error({"--kappa"}).find("option --kappa needs a value"), std::string::npos);
+  EXPECT_NE(command_line_error({"in.xyz", "-o"}).find("option -o needs a value"), std::string::npos);
+  EXPECT_NE(command_line_error({"-o", ""}).find("needs a file name"), std::string::npos);
+  EXPECT_NE(command_line_error({"--types="}).find("needs a file name"), std::string::npos);
+  EXPECT_NE(command_line_error({"--config", ""}).find("needs a file name"), std::string::npos);
+  EXPECT_NE(command_line_error({"a.xyz", "b.xyz"}).find("more than one INPUT"), std::string::npos);
+  EXPECT_NE(command_line_error({"--sequential=yes"}).find("takes no value"), std::string::npos);
+  EXPECT_NE(command_line_error({"--help=1"}).find("takes no value"), std::string::npos);
+  EXPECT_NE(usage_error([] { check_complete(parse({"-o", "x"})); }).find("missing INPUT"), std::string::npos);
+  EXPECT_NE(usage_error([] { check_complete(parse({"in.xyz"})); }).find("missing -o"), std::string::npos);
+  EXPECT_NO_THROW(check_complete(parse({"in.xyz", "-o", "x"})));
+}
+
+TEST(FeatureCurvesOptions, ConfigurationThesisKeys)
+{
+  const Configuration c = parse_configuration("# a configuration of the thesis\n"
+                                              "file=models/fandisk.xyz\n"
+                                              "  kappa = 3.5  \n"
+                                              "\n"
+                                              "lower_bound=-0.25\n"
+                                              "upper_bound =\t0.5\n"
+                                              "heuristic=incremental # trailing comment\n"
+                                              "join_tees=false\n"
+                                              "ground_truth=models/fandisk.labels\n",
+                                              "thesis.cfg");
+  EXPECT_EQ(c.file, "models/fandisk.xyz");
+  Parameters expected;
+  expected.neighbor_radius_factor = 3.5;
+  expected.valley_threshold = -0.25;
+  expected.ridge_threshold = 0.5;
+  expected.heuristic = Heuristic::INCREMENTAL;
+  expected.join_t_junctions = false;
+  EXPECT_TRUE(same(c.parameters, expected));
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_NE(c.notes[0].find("thesis.cfg, line 9: ground_truth is ignored"), std::string::npos) << c.notes[0];
+}
+
+TEST(FeatureCurvesOptions, ConfigurationValues)
+{
+  EXPECT_EQ(parse_configuration("heuristic=pca", "c").parameters.heuristic, Heuristic::ELLIPSOID);
+  EXPECT_EQ(parse_configuration("heuristic=ellipsoid", "c").parameters.heuristic, Heuristic::ELLIPSOID);
+  EXPECT_EQ(parse_configuration("heuristic=incremental", "c").parameters.heuristic, Heuristic::INCREMENTAL);
+  EXPECT_EQ(parse_configuration("join_tees=true", "c").parameters.join_t_junctions, true);
+  EXPECT_EQ(parse_configuration("join_tees = False", "c").parameters.join_t_junctions, false);
+  EXPECT_EQ(parse_configuration("join_tees=0", "c").parameters.join_t_junctions, false);
+  // Windows line endings, no final newline, a later line overriding an earlier one.
+  const Configuration c = parse_configuration("kappa=2\r\nkappa=4\r\nfile = a b.xyz\r\n", "c");
+  EXPECT_EQ(c.parameters.neighbor_radius_factor, 4.0);
+  EXPECT_EQ(c.file, "a b.xyz");
+  EXPECT_TRUE(unset(parse_configuration("", "c").parameters));
+  EXPECT_TRUE(unset(parse_configuration("\n# only comments\n   \n", "c").parameters));
+}
+
+TEST(FeatureCurvesOptions, ConfigurationKnowsEveryParameterByItsLongName)
+{
+  for (const Case& c : every_parameter()) {
+    if (c.value.empty()) continue; // flags: join_tees is tested above
+    for (const std::string& name : c.names) {
+      std::string key = name.substr(2);
+      std::replace(key.begin(), key.end(), '-', '_');
+      SCOPED_TRACE(key);
+      const Configuration configuration = parse_configuration(key + " = " + c.value + "\n", "c");
+      EXPECT_TRUE(c.check(configuration.parameters));
+      EXPECT_TRUE(same(configuration.parameters, parse({name, c.value}).parameters));
+    }
+  }
+  EXPECT_NE(configuration_error("no_join_tees=true").find("unknown key 'no_join_tees'"), std::string::npos);
+}
+
+TEST(FeatureCurvesOptions, ConfigurationErrorsGiveTheLine)
+{
+  struct Bad
+  {
+    const char* text;
+    const char* message;
+  };
+  const Bad bad[] = {
+    {"kappa=2\n\nradius_of_doom = 3\n", "test.cfg, line 3: unknown key 'radius_of_doom'"},
+    {"# c\nKappa=2\n", "test.cfg, line 2: unknown key 'Kappa'"},
+    {"kappa 2\n", "test.cfg, line 1: expected key=value, found 'kappa 2'"},
+    {"kappa=2\n=3\n", "test.cfg, line 2: missing key"},
+    {"kappa=\n", "test.cfg, line 1: kappa: missing value"},
+    {"kappa=3x\n", "test.cfg, line 1: kappa: '3x' is not a number"},
+    {"kappa=1e400\n", "line 1: kappa: '1e400' is out of range"},
+    {"\n\nlower_bound=nan\n", "line 3: lower_bound: 'nan' is not finite"},
+    {"neighbors=24.5\n", "line 1: neighbors: '24.5' is not a number (expected an integer)"},
+    {"heuristic=sphere\n", "line 1: heuristic: 'sphere' is not a heuristic"},
+    {"join_tees=maybe\n", "line 1: join_tees: 'maybe' is not a boolean"},
+    {"file=\n", "line 1: file: missing file name"},
+    {"output=x.txt\n", "line 1: unknown key 'output'"},
+  };
+  for (const Bad& b : bad) {
+    SCOPED_TRACE(b.text);
+    const std::string error = configuration_error(b.text);
+    EXPECT_NE(error.find(b.message), std::string::npos) << error;
+  }
+}
+
+TEST(FeatureCurvesOptions, CommandLineOverridesTheConfiguration)
+{
+  const Configuration configuration =
+    parse_configuration("file=from_config.xyz\nkappa=2\nupper_bound=1\njoin_tees=false\nground_truth=x\n", "c");
+  Options o = parse({"--kappa", "5", "--join-tees", "-o", "out"});
+  apply_configuration(configuration, o);
+  EXPECT_EQ(o.input, "from_config.xyz"); // no INPUT on the command line
+  EXPECT_EQ(o.parameters.neighbor_radius_factor, 5.0);
+  EXPECT_EQ(o.parameters.ridge_threshold, 1.0);
+  EXPECT_EQ(o.parameters.join_t_junctions, true);
+  EXPECT_FALSE(o.parameters.valley_threshold);
+  EXPECT_EQ(o.notes.size(), 1u);
+  EXPECT_NO_THROW(check_complete(o));
+
+  Options given = parse({"given.xyz"});
+  apply_configuration(configuration, given);
+  EXPECT_EQ(given.input, "given.xyz");
+  EXPECT_EQ(given.parameters.neighbor_radius_factor, 2.0);
+  EXPECT_EQ(given.parameters.join_t_junctions, false);
+}
+
+TEST(FeatureCurvesOptions, DefaultsAgreeWithTheLibrary)
+{
+  typedef CGAL::Feature_curves::internal::Fit_settings Fit;
+  const Fit fit = Fit::from(CGAL::parameters::default_values());
+  EXPECT_EQ(std::size_t(Fit_defaults::number_of_neighbors), fit.number_of_neighbors);
+  EXPECT_EQ(std::size_t(Fit_defaults::degree_fitting), fit.degree_fitting);
+  EXPECT_EQ(std::size_t(Fit_defaults::degree_monge), fit.degree_monge);
+  // The other defaults are read from the library's Default_parameters.
+  typedef CGAL::Feature_curves::internal::Default_parameters D;
+  auto text = [](double x) {
+    std::ostringstream s;
+    s << x;
+    return s.str();
+  };
+  EXPECT_EQ(find_parameter_option("--kappa")->default_text, text(D::neighbor_radius_factor));
+  EXPECT_EQ(find_parameter_option("--upper-bound")->default_text, text(D::ridge_threshold_factor) + " / omega");
+  EXPECT_EQ(find_parameter_option("--lower-bound")->default_text, text(D::valley_threshold_factor) + " / omega");
+  EXPECT_EQ(find_parameter_option("--delta")->default_text, text(D::correlation_radius_factor) + " omega");
+  EXPECT_EQ(find_parameter_option("--max-gap")->default_text, text(D::maximum_gap_factor) + " omega");
+  EXPECT_EQ(find_parameter_option("--min-length")->default_text, text(D::minimum_curve_length_factor) + " omega");
+  EXPECT_EQ(find_parameter_option("--sigma")->default_text, text(D::correlation_threshold));
+  EXPECT_EQ(find_parameter_option("--ellipsoid-ratio")->default_text, text(D::ellipsoid_ratio));
+  EXPECT_EQ(find_parameter_option("--xi")->default_text, text(D::gap_cone_angle_degrees));
+  EXPECT_EQ(find_parameter_option("--upper-bound")->default_text.find("0.5 / omega"), 0u) << "format";
+  EXPECT_EQ(find_parameter_option("--neighbors")->default_text, "24, more on noisy points");
+}
+
+// What a fuzzer would do, in small: random pieces of valid and invalid input
+// must give a result or a Usage_error, nothing else.
+TEST(FeatureCurvesOptions, ArbitraryInputGivesAResultOrAUsageError)
+{
+  std::vector<std::string> pieces = {"=", "#", "\n", "\r\n", " ", "\t", "-", "--", "+", ".", "e", "1", "0",
+                                     "-3", "1e400", "nan", "inf", "x", "file", "ground_truth", "kappa",
+                                     "join_tees", "true", "pca", "incremental", "-o", "--help", "--config",
+                                     "--types", "--sequential", std::string("\0", 1), "\xff"};
+  for (const Parameter_option& o : parameter_options()) {
+    pieces.push_back(o.name);
+    pieces.push_back(internal::config_key(o.name));
+  }
+  std::mt19937 rng(42);
+  std::uniform_int_distribution<std::size_t> piece(0, pieces.size() - 1), length(0, 12);
+  for (int run = 0; run < 3000; ++run) {
+    std::string text;
+    std::vector<std::string> arguments;
+    for (std::size_t n = length(rng), i = 0; i < n; ++i) {
+      text += pieces[piece(rng)];
+      arguments.push_back(pieces[piece(rng)] + (i % 3 ? "" : pieces[piece(rng)]));
+    }
+    try {
+      parse_configuration(text, "fuzz.cfg");
+    } catch (const Usage_error&) {
+    }
+    try {
+      Options o = parse_command_line(arguments);
+      apply_configuration(Configuration(), o);
+      check_complete(o);
+    } catch (const Usage_error&) {
+    }
+  }
+}
+
+TEST(FeatureCurvesOptions, HelpListsEveryOptionWithItsDefault)
+{
+  const std::string help = help_text("feature_curves");
+  std::string flat; // the help with its line breaks and indentation as single spaces
+  for (char c : help)
+    if (!(c == ' ' || c == '\n') || flat.empty() || flat.back() != ' ') flat += c == '\n' ? ' ' : c;
+  for (const Parameter_option& o : parameter_options()) {
+    EXPECT_NE(help.find(o.name), std::string::npos) << o.name;
+    if (o.alias) EXPECT_NE(help.find(o.alias), std::string::npos) << o.alias;
+    EXPECT_NE(help.find(o.library_name), std::string::npos) << o.library_name;
+    if (!o.default_text.empty())
+      EXPECT_NE(flat.find("default: " + o.default_text), std::string::npos) << o.name;
+  }
+  for (const char* tool_option : {"--output", "--types", "--config", "--sequential", "--help"})
+    EXPECT_NE(help.find(tool_option), std::string::npos) << tool_option;
+  for (int status = 0; status <= 5; ++status)
+    EXPECT_NE(help.find("\n  " + std::to_string(status) + "  "), std::string::npos) << status;
+  for (const std::string line : {std::string("Usage: feature_curves INPUT -o OUTPUT.polylines.txt")})
+    EXPECT_EQ(help.find(line), 0u);
+}
+
+} // namespace
