@@ -1,10 +1,19 @@
 // Consistent orientation of unoriented normals by propagation along a minimum
-// spanning tree of the k-neighbour graph (Hoppe et al. 1992, as in
+// spanning tree of the k-neighbour graph (after Hoppe et al. 1992, as in
 // `CGAL::mst_orient_normals`), reusing the graph that phase 1 already built.
-// Edge weights are 1 - |n_i . n_j|, so the orientation crosses between nearly
-// parallel normals first and reaches sharp creases last.  Each connected
-// component starts from its highest point (largest z), whose normal is made to
-// point towards +z: outward on a closed surface.
+//
+// Hoppe's rule compares the normals of two neighbours directly; across a
+// sharp crease they are nearly orthogonal and that comparison decides
+// nothing, and across a thin sheet they are opposite and it decides wrongly.
+// Here the normals are compared after removing their components along the
+// edge d between the two points: S = n_i.n_j - (n_i.d)(n_j.d) for unit d.
+// On a flat or smooth patch (d in the tangent planes) S is n_i.n_j; across a
+// crease of any angle, convex or concave, consistently oriented normals give
+// S > 0 (each point lies on the same side of the other's tangent plane as the
+// surface turns); across a thin sheet (d along the normals) S vanishes and
+// the edge is avoided.  Edge weights are 1 - |S|, the orientation follows the
+// sign of S.  Each connected component starts from its highest point (largest
+// z), whose normal is made to point towards +z: outward on a closed surface.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H
 #define CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H
 
@@ -66,11 +75,18 @@ orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points
     }
   };
   std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> heap;
+  // The agreement S of the normals of i and j, seen across the edge i-j.
+  auto agreement = [&](std::uint32_t i, std::uint32_t j) {
+    const auto d = points[j] - points[i];
+    const double l2 = CGAL::to_double(d.squared_length());
+    const double direct = CGAL::to_double(normals[i] * normals[j]);
+    if (!(l2 > 0)) return direct;
+    return direct - CGAL::to_double(normals[i] * d) * CGAL::to_double(normals[j] * d) / l2;
+  };
   auto push_edges = [&](std::uint32_t i) {
     auto push = [&](std::uint32_t j) {
       if (done[j] || !has_normal(j)) return;
-      const double c = CGAL::to_double(normals[i] * normals[j]);
-      heap.push(Edge{float(1.0 - std::abs(c)), i, j});
+      heap.push(Edge{float(1.0 - std::abs(agreement(i, j))), i, j});
     };
     for (std::size_t j = 1; j < k; ++j) push(graph.neighbors(i)[j]);
     for (std::uint32_t r = reverse_start[i]; r < reverse_start[i + 1]; ++r) push(reverse[r]);
@@ -86,8 +102,7 @@ orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points
       heap.pop();
       if (done[e.to]) continue;
       done[e.to] = 1;
-      const double c = CGAL::to_double(normals[e.from] * normals[e.to]);
-      sign[e.to] = static_cast<signed char>(c < 0 ? -sign[e.from] : sign[e.from]);
+      sign[e.to] = static_cast<signed char>(agreement(e.from, e.to) < 0 ? -sign[e.from] : sign[e.from]);
       push_edges(e.to);
     }
   }
