@@ -1,0 +1,21 @@
+# Benchmarks of Feature_curves.  Added by the top-level CMakeLists.txt when
+# FEATURE_CURVES_BUILD_BENCHMARKS=ON.
+#
+# evaluate_accuracy: accuracy on synthetic shapes with exact ground truth and on
+# the labelled ABC clouds (evaluation/ holds its shapes and metrics).  It needs
+# only the library; the speed benchmarks (Google Benchmark) will come beside it.
+add_executable(evaluate_accuracy evaluate_accuracy.cpp)
+target_include_directories(evaluate_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evaluate_accuracy PRIVATE Feature_curves::Feature_curves)
+target_compile_definitions(evaluate_accuracy PRIVATE
+  FEATURE_CURVES_MODELS_DIR="${FEATURE_CURVES_MODELS_DIR}"
+  FEATURE_CURVES_SHARED_DATA_DIR="${FEATURE_CURVES_SHARED_DATA_DIR}")
+
+# A quick regression run under CTest (cube and T-sphere, 20k points, 2 noise
+# levels; under a minute): fails if the default method's F1 at 2 s drops
+# below the bound on any of them.
+if(FEATURE_CURVES_BUILD_TESTS)
+  add_test(NAME evaluate_accuracy_quick
+           COMMAND evaluate_accuracy --quick --min-f1 0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
+  set_tests_properties(evaluate_accuracy_quick PROPERTIES TIMEOUT 300)
+endif()

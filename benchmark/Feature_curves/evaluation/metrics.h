@@ -1,0 +1,472 @@
+// Accuracy metrics of detected feature curves against a ground truth, for
+// benchmark/Feature_curves/evaluate_accuracy.cpp.
+//
+// Every length is in units of s, the average spacing of the CLEAN sampling
+// (CGAL::compute_average_spacing over 6 neighbours), so that the scores mean
+// the same at any scale and density; the caller passes s.
+//
+// Curves, detected and true, are compared through samples: each polyline is
+// resampled at a spacing of at most s / 4 (`sample_polylines()`), and a method
+// that labels points (VCM, the labelled ABC clouds) gives its points as the
+// samples (`sample_points()`).  Then, with d(x, Y) the distance from x to the
+// nearest sample of Y, refined to the two polyline segments through that
+// sample when Y is made of polylines (so it is within s / 8 of the distance
+// to the polyline, never below it):
+//   precision(t) = share of detected samples x with d(x, truth) <= t s,
+//   recall(t)    = share of true samples y with d(y, detected) <= t s,
+//   F1(t)        = 2 P R / (P + R).
+// Samples are evenly spaced along the curves, so these shares are shares of
+// curve length.  Only the samples inside the scoring region count (the
+// reference sets are whole: a counted sample may be matched by one outside).
+#ifndef FEATURE_CURVES_EVALUATION_METRICS_H
+#define FEATURE_CURVES_EVALUATION_METRICS_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Kd_tree.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <map>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace feature_curves_evaluation {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point_3;
+typedef std::vector<Point_3> Polyline;
+typedef CGAL::Feature_curves::Feature_type Feature_type;
+
+/// Where samples are counted; an empty function counts them everywhere.
+typedef std::function<bool(const Point_3&)> Scoring_region;
+
+/// The tolerances of the precision and recall, in units of s.
+inline const std::vector<double>& default_tolerances()
+{
+  static const std::vector<double> t{1.0, 2.0, 4.0};
+  return t;
+}
+
+const double not_a_number = std::numeric_limits<double>::quiet_NaN();
+const double infinity = std::numeric_limits<double>::infinity();
+
+// ---------------------------------------------------------------------------
+// Samples.
+
+/// Sample points, grouped by the curve they come from.
+struct Sample_set
+{
+  static constexpr std::size_t no_curve = std::size_t(-1);
+
+  std::vector<Point_3> points;
+  std::vector<std::size_t> curve;  ///< curve of each sample; `no_curve` for labelled points
+  std::vector<Feature_type> types; ///< type of each sample (NONE when unknown)
+  /// The samples of curve c are points[begin[c]] .. points[begin[c + 1] - 1], in order.
+  std::vector<std::size_t> begin{0};
+  std::vector<bool> closed; ///< one per curve
+
+  std::size_t size() const { return points.size(); }
+  bool empty() const { return points.empty(); }
+  std::size_t number_of_curves() const { return closed.size(); }
+};
+
+/*!
+  Resamples each polyline at evenly spaced arc lengths, at most `step` apart,
+  both ends included: a polyline of length L gets ceil(L / step) + 1 samples
+  (a closed one, front() == back(), ceil(L / step), its start not repeated).
+  A polyline of one point, or of length zero, gets one sample.  `types` may be
+  empty (the types are then NONE).
+*/
+inline Sample_set sample_polylines(const std::vector<Polyline>& polylines, const std::vector<Feature_type>& types,
+                                   double step)
+{
+  Sample_set set;
+  for (std::size_t c = 0; c < polylines.size(); ++c) {
+    const Polyline& p = polylines[c];
+    const Feature_type type = c < types.size() ? types[c] : Feature_type::NONE;
+    const bool closed = p.size() >= 3 && p.front() == p.back();
+    auto add = [&](const Point_3& q) {
+      set.points.push_back(q);
+      set.curve.push_back(c);
+      set.types.push_back(type);
+    };
+    double length = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) length += std::sqrt(CGAL::squared_distance(p[i - 1], p[i]));
+    if (p.size() == 1 || (!p.empty() && !(length > 0))) {
+      add(p.front());
+    } else if (!p.empty()) {
+      const std::size_t pieces = std::max<std::size_t>(1, std::size_t(std::ceil(length / step - 1e-9)));
+      const std::size_t count = closed ? pieces : pieces + 1;
+      std::size_t segment = 1;
+      double segment_start = 0; // arc length at p[segment - 1]
+      double segment_length = std::sqrt(CGAL::squared_distance(p[0], p[1]));
+      for (std::size_t k = 0; k < count; ++k) {
+        const double target = k == pieces ? length : length * double(k) / double(pieces);
+        while (segment + 1 < p.size() && segment_start + segment_length < target) {
+          segment_start += segment_length;
+          ++segment;
+          segment_length = std::sqrt(CGAL::squared_distance(p[segment - 1], p[segment]));
+        }
+        if (k == pieces) {
+          add(p.back());
+        } else {
+          const double f = segment_length > 0 ? std::min(1.0, std::max(0.0, (target - segment_start) / segment_length)) : 0.0;
+          add(p[segment - 1] + f * (p[segment] - p[segment - 1]));
+        }
+      }
+    }
+    set.begin.push_back(set.points.size());
+    set.closed.push_back(closed);
+  }
+  return set;
+}
+
+/// Labelled points as samples (no curves): the points flagged by a
+/// point-labelling method, or the points labelled as features.
+inline Sample_set sample_points(const std::vector<Point_3>& points, Feature_type type = Feature_type::NONE)
+{
+  Sample_set set;
+  set.points = points;
+  set.curve.assign(points.size(), Sample_set::no_curve);
+  set.types.assign(points.size(), type);
+  return set;
+}
+
+/// Nearest-sample queries (a CGAL kd-tree over the samples).
+class Nearest_sample
+{
+public:
+  struct Result
+  {
+    std::size_t index = Sample_set::no_curve; ///< nearest sample; no_curve if the set is empty
+    double distance = infinity;               ///< to the polylines through it (to it, for labelled points)
+  };
+
+  explicit Nearest_sample(const Sample_set& samples) : m_samples(samples)
+  {
+    for (std::size_t i = 0; i < samples.size(); ++i) m_tree.insert(Tree_point(samples.points[i], i));
+    if (!samples.empty()) m_tree.build();
+  }
+
+  Result operator()(const Point_3& q) const
+  {
+    Result result;
+    if (m_samples.empty()) return result;
+    Search search(m_tree, q, 1);
+    const auto nearest = search.begin();
+    result.index = nearest->first.second;
+    double d2 = nearest->second;
+    // Refine to the segments from the sample to its neighbours on its curve.
+    const std::size_t c = m_samples.curve[result.index];
+    if (c != Sample_set::no_curve) {
+      const std::size_t b = m_samples.begin[c], e = m_samples.begin[c + 1], i = result.index;
+      const bool closed = m_samples.closed[c] && e - b >= 3;
+      const std::size_t none = Sample_set::no_curve;
+      const std::size_t previous = i > b ? i - 1 : (closed ? e - 1 : none);
+      const std::size_t next = i + 1 < e ? i + 1 : (closed ? b : none);
+      for (std::size_t j : {previous, next})
+        if (j != none)
+          d2 = std::min(d2, double(CGAL::squared_distance(
+                               q, Kernel::Segment_3(m_samples.points[i], m_samples.points[j]))));
+    }
+    result.distance = std::sqrt(d2);
+    return result;
+  }
+
+private:
+  typedef std::pair<Point_3, std::size_t> Tree_point;
+  typedef CGAL::Search_traits_adapter<Tree_point, CGAL::First_of_pair_property_map<Tree_point>,
+                                      CGAL::Search_traits_3<Kernel>>
+    Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  typedef Search::Tree Tree;
+
+  const Sample_set& m_samples;
+  Tree m_tree;
+};
+
+// ---------------------------------------------------------------------------
+// Precision, recall, distances, Err.
+
+/// Scores of detected samples against true samples.
+struct Curve_scores
+{
+  std::vector<double> tolerances; ///< in units of s
+  /// One per tolerance.  Precision is NaN when no detected sample is counted,
+  /// recall NaN when no true sample is; F1 is then 0 (unless both are empty: NaN).
+  std::vector<double> precision, recall, f1;
+  /// Mean distance from the counted detected samples to the truth, in s.
+  double mean_distance = not_a_number;
+  /*!
+    The thesis' Err (its equations 4.1-4.3): with d_i the distance from true
+    sample i to the nearest detected curve IN UNITS OF s and w_i = exp(d_i),
+    Err = (1 / N) sum_i (w_i - mean(w))^2, the population variance of w over
+    the N counted true samples.  0 when every d_i is equal (a perfect
+    detection, but also one shifted uniformly); dominated by the largest
+    distances (one missed sample 10 s away weighs e^20 / N).  Infinite when
+    nothing is detected or when exp overflows.
+  */
+  double err = not_a_number;
+  /// Among the counted detected samples within `type_tolerance` s of the
+  /// truth whose type is known, the share whose type is that of the nearest
+  /// true sample.  NaN if there is none.
+  double type_agreement = not_a_number;
+  std::size_t detected_samples = 0; ///< counted
+  std::size_t truth_samples = 0;    ///< counted
+};
+
+inline double f1_score(double precision, double recall)
+{
+  if (std::isnan(precision) && std::isnan(recall)) return not_a_number;
+  if (std::isnan(precision) || std::isnan(recall)) return 0.0;
+  return precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0.0;
+}
+
+/// Precision, recall and F1 at each tolerance (in units of `s`), mean
+/// distance, Err and type agreement of `detected` against `truth`.
+inline Curve_scores score_curves(const Sample_set& detected, const Sample_set& truth, double s,
+                                 const std::vector<double>& tolerances = default_tolerances(),
+                                 const Scoring_region& region = Scoring_region(), double type_tolerance = 2.0)
+{
+  Curve_scores scores;
+  scores.tolerances = tolerances;
+  const std::size_t nt = tolerances.size();
+  std::vector<std::size_t> precise(nt, 0), recalled(nt, 0);
+  auto counted = [&](const Point_3& p) { return !region || region(p); };
+
+  const Nearest_sample to_truth(truth), to_detected(detected);
+  double distance_sum = 0;
+  std::size_t typed = 0, typed_right = 0;
+  for (std::size_t i = 0; i < detected.size(); ++i) {
+    if (!counted(detected.points[i])) continue;
+    ++scores.detected_samples;
+    const Nearest_sample::Result r = to_truth(detected.points[i]);
+    const double d = r.distance / s;
+    distance_sum += d;
+    for (std::size_t k = 0; k < nt; ++k) precise[k] += d <= tolerances[k];
+    if (d <= type_tolerance && detected.types[i] != Feature_type::NONE && r.index != Sample_set::no_curve &&
+        truth.types[r.index] != Feature_type::NONE) {
+      ++typed;
+      typed_right += detected.types[i] == truth.types[r.index];
+    }
+  }
+  std::vector<long double> w;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!counted(truth.points[i])) continue;
+    ++scores.truth_samples;
+    const double d = to_detected(truth.points[i]).distance / s;
+    for (std::size_t k = 0; k < nt; ++k) recalled[k] += d <= tolerances[k];
+    w.push_back(std::exp((long double)d));
+  }
+
+  for (std::size_t k = 0; k < nt; ++k) {
+    const double p = scores.detected_samples ? double(precise[k]) / scores.detected_samples : not_a_number;
+    const double r = scores.truth_samples ? double(recalled[k]) / scores.truth_samples : not_a_number;
+    scores.precision.push_back(p);
+    scores.recall.push_back(r);
+    scores.f1.push_back(f1_score(p, r));
+  }
+  if (scores.detected_samples) scores.mean_distance = distance_sum / scores.detected_samples;
+  if (typed) scores.type_agreement = double(typed_right) / typed;
+  if (!w.empty()) {
+    if (scores.detected_samples == 0 && detected.empty()) {
+      scores.err = infinity;
+    } else {
+      long double mean = 0, variance = 0;
+      for (long double x : w) mean += x;
+      mean /= w.size();
+      for (long double x : w) variance += (x - mean) * (x - mean);
+      variance /= w.size();
+      scores.err = std::isfinite(variance) && variance <= std::numeric_limits<double>::max() ? double(variance)
+                                                                                               : infinity;
+    }
+  }
+  return scores;
+}
+
+// ---------------------------------------------------------------------------
+// Junctions.
+
+/*!
+  The junctions of a set of polylines: the points where three or more
+  polyline ends meet (identical points; a closed polyline brings two ends to
+  its closing point), and the polyline ends that lie within `eps` of the
+  interior of another polyline (farther than `eps` from its two ends).
+  Junctions closer than `eps` are merged.  An end that lies on the interior of
+  its own polyline (a loop closing onto itself) is not detected.
+  If `on_interior` is given, it receives for each junction whether it was
+  found by the second rule only (fewer than three ends meet there).
+*/
+inline std::vector<Point_3> find_junctions(const std::vector<Polyline>& polylines, double eps,
+                                           std::vector<bool>* on_interior = nullptr)
+{
+  auto less = [](const Point_3& a, const Point_3& b) {
+    return std::make_tuple(a.x(), a.y(), a.z()) < std::make_tuple(b.x(), b.y(), b.z());
+  };
+  std::map<Point_3, std::size_t, decltype(less)> ends(less);
+  for (const Polyline& p : polylines) {
+    if (p.size() < 2) continue;
+    ++ends[p.front()];
+    ++ends[p.back()];
+  }
+  std::vector<CGAL::Bbox_3> boxes;
+  for (const Polyline& p : polylines)
+    boxes.push_back(p.empty() ? CGAL::Bbox_3() : CGAL::bbox_3(p.begin(), p.end()));
+
+  const double eps2 = eps * eps;
+  std::vector<Point_3> found;
+  if (on_interior) on_interior->clear();
+  for (const auto& end : ends) {
+    const Point_3& q = end.first;
+    bool junction = end.second >= 3;
+    for (std::size_t c = 0; c < polylines.size() && !junction; ++c) {
+      const Polyline& p = polylines[c];
+      if (p.size() < 2) continue;
+      const CGAL::Bbox_3& b = boxes[c];
+      if (q.x() < b.xmin() - eps || q.x() > b.xmax() + eps || q.y() < b.ymin() - eps || q.y() > b.ymax() + eps ||
+          q.z() < b.zmin() - eps || q.z() > b.zmax() + eps)
+        continue;
+      if (CGAL::squared_distance(q, p.front()) <= eps2 || CGAL::squared_distance(q, p.back()) <= eps2) continue;
+      for (std::size_t i = 1; i < p.size() && !junction; ++i)
+        junction = CGAL::squared_distance(q, Kernel::Segment_3(p[i - 1], p[i])) <= eps2;
+    }
+    if (!junction) continue;
+    bool merged = false;
+    for (std::size_t k = 0; k < found.size(); ++k)
+      if (CGAL::squared_distance(found[k], q) <= eps2) {
+        merged = true;
+        if (on_interior && end.second >= 3) (*on_interior)[k] = false;
+      }
+    if (!merged) {
+      found.push_back(q);
+      if (on_interior) on_interior->push_back(end.second < 3);
+    }
+  }
+  return found;
+}
+
+/// Junction counts after a one-to-one matching.
+struct Junction_scores
+{
+  std::size_t truth = 0;    ///< counted true junctions
+  std::size_t detected = 0; ///< counted detected junctions
+  std::size_t matched = 0;  ///< pairs matched
+  double precision() const { return detected ? double(matched) / detected : not_a_number; }
+  double recall() const { return truth ? double(matched) / truth : not_a_number; }
+};
+
+/// Matches detected and true junctions one to one, greedily by increasing
+/// distance, pairs farther than `max_distance` (a length, not in s) never.
+inline Junction_scores score_junctions(const std::vector<Point_3>& detected, const std::vector<Point_3>& truth,
+                                       double max_distance, const Scoring_region& region = Scoring_region())
+{
+  auto counted = [&](const Point_3& p) { return !region || region(p); };
+  std::vector<Point_3> d, t;
+  for (const Point_3& p : detected)
+    if (counted(p)) d.push_back(p);
+  for (const Point_3& p : truth)
+    if (counted(p)) t.push_back(p);
+  Junction_scores scores;
+  scores.detected = d.size();
+  scores.truth = t.size();
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      const double dist = std::sqrt(CGAL::squared_distance(d[i], t[j]));
+      if (dist <= max_distance) pairs.emplace_back(dist, i, j);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> used_d(d.size(), false), used_t(t.size(), false);
+  for (const auto& pr : pairs) {
+    const std::size_t i = std::get<1>(pr), j = std::get<2>(pr);
+    if (used_d[i] || used_t[j]) continue;
+    used_d[i] = used_t[j] = true;
+    ++scores.matched;
+  }
+  return scores;
+}
+
+// ---------------------------------------------------------------------------
+// Fragmentation.
+
+/*!
+  Each detected polyline votes with each of its counted samples within
+  `max_distance` s of the truth for the true curve of the nearest true
+  sample, and is assigned to the curve with most votes (ties: the lower
+  index); a polyline without votes is unassigned (spurious).  A true curve
+  (with at least one counted sample) is found if a polyline is assigned to it.
+
+  A polyline that runs along several true curves (a bar not split at a T, a
+  chain turning a corner) is assigned to one of them only: the others then
+  count as not found unless another polyline covers them, so `share_found`
+  penalises curves merged across junctions and `fragments_per_curve`
+  curves broken into pieces.
+*/
+struct Fragmentation_scores
+{
+  std::size_t truth_curves = 0;         ///< true curves with counted samples
+  std::size_t found_curves = 0;         ///< of those, with an assigned polyline
+  std::size_t assigned_polylines = 0;   ///< detected polylines assigned to a true curve
+  std::size_t unassigned_polylines = 0; ///< detected polylines with counted samples but no vote
+  /// Mean number of detected polylines per found true curve.
+  double fragments_per_curve() const { return found_curves ? double(assigned_polylines) / found_curves : not_a_number; }
+  /// Share of the true curves that are found.
+  double share_found() const { return truth_curves ? double(found_curves) / truth_curves : not_a_number; }
+};
+
+inline Fragmentation_scores score_fragmentation(const Sample_set& detected, const Sample_set& truth, double s,
+                                                double max_distance = 4.0,
+                                                const Scoring_region& region = Scoring_region())
+{
+  auto counted = [&](const Point_3& p) { return !region || region(p); };
+  Fragmentation_scores scores;
+  std::vector<bool> truth_counted(truth.number_of_curves(), false);
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    if (truth.curve[i] != Sample_set::no_curve && counted(truth.points[i])) truth_counted[truth.curve[i]] = true;
+  std::vector<std::size_t> assigned(truth.number_of_curves(), 0);
+  const Nearest_sample to_truth(truth);
+  for (std::size_t c = 0; c < detected.number_of_curves(); ++c) {
+    std::map<std::size_t, std::size_t> votes;
+    bool any = false;
+    for (std::size_t i = detected.begin[c]; i < detected.begin[c + 1]; ++i) {
+      if (!counted(detected.points[i])) continue;
+      any = true;
+      const Nearest_sample::Result r = to_truth(detected.points[i]);
+      if (r.index == Sample_set::no_curve || r.distance > max_distance * s) continue;
+      const std::size_t curve = truth.curve[r.index];
+      if (curve != Sample_set::no_curve) ++votes[curve];
+    }
+    if (!any) continue;
+    if (votes.empty()) {
+      ++scores.unassigned_polylines;
+      continue;
+    }
+    std::size_t best = votes.begin()->first;
+    for (const auto& v : votes)
+      if (v.second > votes[best]) best = v.first;
+    ++assigned[best];
+  }
+  for (std::size_t c = 0; c < truth.number_of_curves(); ++c) {
+    if (!truth_counted[c]) continue;
+    ++scores.truth_curves;
+    if (assigned[c]) {
+      ++scores.found_curves;
+      scores.assigned_polylines += assigned[c];
+    }
+  }
+  return scores;
+}
+
+} // namespace feature_curves_evaluation
+
+#endif // FEATURE_CURVES_EVALUATION_METRICS_H

@@ -1,0 +1,382 @@
+// Tests of the accuracy metrics of the evaluation harness
+// (benchmark/Feature_curves/evaluation/metrics.h), on layouts whose scores are
+// known by hand, and sanity checks of its synthetic shapes.
+#include "../../benchmark/Feature_curves/evaluation/metrics.h"
+#include "../../benchmark/Feature_curves/evaluation/shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace feature_curves_evaluation;
+
+namespace {
+
+const double s = 0.01; // the unit of the metrics
+
+// A straight polyline from (x0, y, 0) to (x1, y, 0), with vertices every 0.7 s
+// (not a multiple of the sampling step).
+Polyline line(double x0, double x1, double y = 0.0, double z = 0.0)
+{
+  Polyline p;
+  const std::size_t pieces = std::size_t(std::ceil(std::abs(x1 - x0) / (0.7 * s)));
+  for (std::size_t k = 0; k <= pieces; ++k) p.emplace_back(x0 + (x1 - x0) * double(k) / pieces, y, z);
+  return p;
+}
+
+Sample_set samples(const std::vector<Polyline>& polylines, Feature_type type = Feature_type::RIDGE)
+{
+  return sample_polylines(polylines, std::vector<Feature_type>(polylines.size(), type), s / 4);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// Resampling.
+
+TEST(EvaluationSampling, OpenPolylineIsSampledEvenlyWithBothEnds)
+{
+  const Sample_set set = samples({line(0, 10 * s)});
+  ASSERT_EQ(set.size(), 41u); // 10 s at s / 4: 40 pieces
+  for (std::size_t i = 0; i < set.size(); ++i) EXPECT_NEAR(set.points[i].x(), i * s / 4, 1e-12);
+  EXPECT_EQ(set.number_of_curves(), 1u);
+  EXPECT_FALSE(set.closed[0]);
+}
+
+TEST(EvaluationSampling, StepIsAnUpperBound)
+{
+  // 10.1 s: 41 pieces of 10.1 / 41 s.
+  const Sample_set set = samples({line(0, 10.1 * s)});
+  ASSERT_EQ(set.size(), 42u);
+  EXPECT_NEAR(set.points[1].x(), 10.1 * s / 41, 1e-12);
+  EXPECT_NEAR(set.points.back().x(), 10.1 * s, 1e-12);
+}
+
+TEST(EvaluationSampling, ClosedPolylineDoesNotRepeatItsStart)
+{
+  const Polyline square{Point_3(0, 0, 0), Point_3(s, 0, 0), Point_3(s, s, 0), Point_3(0, s, 0), Point_3(0, 0, 0)};
+  const Sample_set set = samples({square});
+  EXPECT_TRUE(set.closed[0]);
+  EXPECT_EQ(set.size(), 16u); // perimeter 4 s
+}
+
+TEST(EvaluationSampling, DegeneratePolylinesGiveOneSampleOrNone)
+{
+  const Sample_set set = samples({Polyline{Point_3(1, 2, 3)}, Polyline{}, Polyline{Point_3(0, 0, 0), Point_3(0, 0, 0)}});
+  EXPECT_EQ(set.size(), 2u);
+  EXPECT_EQ(set.number_of_curves(), 3u);
+  EXPECT_EQ(set.begin[1] - set.begin[0], 1u);
+  EXPECT_EQ(set.begin[2] - set.begin[1], 0u);
+}
+
+TEST(EvaluationSampling, DistanceIsRefinedToTheSegments)
+{
+  // Samples of the x axis every s / 4; a query above the middle of two samples
+  // is 0.5 s from the line, more than that from both samples.
+  const Sample_set set = samples({line(0, 10 * s)});
+  const Nearest_sample nearest(set);
+  EXPECT_NEAR(nearest(Point_3(1.125 * s, 0.5 * s, 0)).distance, 0.5 * s, 1e-12);
+  // Beyond the end: the distance to the end point.
+  EXPECT_NEAR(nearest(Point_3(13 * s, 4 * s, 0)).distance, 5 * s, 1e-12);
+  // Labelled points are not joined.
+  const Sample_set points = sample_points({Point_3(0, 0, 0), Point_3(s, 0, 0)});
+  EXPECT_NEAR(Nearest_sample(points)(Point_3(0.5 * s, 0.5 * s, 0)).distance, std::sqrt(0.5) * s, 1e-12);
+}
+
+// ---------------------------------------------------------------------------
+// Precision, recall, F1, distances, Err.
+
+TEST(EvaluationCurveScores, IdenticalCurvesScoreOne)
+{
+  const std::vector<Polyline> truth{line(0, 40 * s), line(0, 40 * s, 20 * s)};
+  const Curve_scores c = score_curves(samples(truth), samples(truth), s);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_DOUBLE_EQ(c.precision[k], 1.0);
+    EXPECT_DOUBLE_EQ(c.recall[k], 1.0);
+    EXPECT_DOUBLE_EQ(c.f1[k], 1.0);
+  }
+  EXPECT_NEAR(c.mean_distance, 0.0, 1e-12);
+  EXPECT_NEAR(c.err, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.type_agreement, 1.0);
+}
+
+TEST(EvaluationCurveScores, ShiftedByThreeSpacingsScoresOnlyAtFour)
+{
+  const Curve_scores c = score_curves(samples({line(0, 40 * s, 3 * s)}), samples({line(0, 40 * s)}), s);
+  EXPECT_DOUBLE_EQ(c.precision[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.recall[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.f1[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.precision[1], 0.0);
+  EXPECT_DOUBLE_EQ(c.recall[1], 0.0);
+  EXPECT_DOUBLE_EQ(c.precision[2], 1.0);
+  EXPECT_DOUBLE_EQ(c.recall[2], 1.0);
+  EXPECT_DOUBLE_EQ(c.f1[2], 1.0);
+  EXPECT_NEAR(c.mean_distance, 3.0, 1e-9);
+  // Every distance is 3: exp(3) for all, no variance.  Err does not see a
+  // uniform shift (a property of the thesis' definition).
+  EXPECT_NEAR(c.err, 0.0, 1e-9);
+}
+
+TEST(EvaluationCurveScores, HalfTheTruthMissingGivesRecallOneHalf)
+{
+  // Truth 400 s long, detected its first 200.1 s (the cut between two true
+  // samples): true samples up to t s past the cut are recalled at tolerance t.
+  const Curve_scores c = score_curves(samples({line(0, 200.1 * s)}), samples({line(0, 400 * s)}), s);
+  const double n = 1601; // true samples
+  EXPECT_NEAR(c.recall[0], 805 / n, 1e-12);
+  EXPECT_NEAR(c.recall[1], 809 / n, 1e-12);
+  EXPECT_NEAR(c.recall[2], 817 / n, 1e-12);
+  EXPECT_NEAR(c.recall[0], 0.5, 0.005);
+  EXPECT_DOUBLE_EQ(c.precision[0], 1.0);
+  EXPECT_NEAR(c.f1[0], 2 * c.recall[0] / (1 + c.recall[0]), 1e-12);
+  EXPECT_GT(c.err, 1e70); // distances up to 200 s: Err explodes
+}
+
+TEST(EvaluationCurveScores, SpuriousCurveHalvesPrecision)
+{
+  const Curve_scores c =
+    score_curves(samples({line(0, 40 * s), line(0, 40 * s, 50 * s)}), samples({line(0, 40 * s)}), s);
+  EXPECT_NEAR(c.precision[2], 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(c.recall[2], 1.0);
+  EXPECT_NEAR(c.f1[2], 2 * 0.5 / 1.5, 1e-12);
+  EXPECT_NEAR(c.mean_distance, 25.0, 1e-9);
+}
+
+TEST(EvaluationCurveScores, ErrIsTheVarianceOfExpDistance)
+{
+  // Two true points, 0 and 1 s from the only detected point: w = {1, e}.
+  const Sample_set detected = sample_points({Point_3(0, 0, 0)});
+  const Sample_set truth = sample_points({Point_3(0, 0, 0), Point_3(0, s, 0)});
+  const Curve_scores c = score_curves(detected, truth, s);
+  const double e = std::exp(1.0);
+  EXPECT_NEAR(c.err, (e - 1) * (e - 1) / 4, 1e-12);
+  EXPECT_DOUBLE_EQ(c.recall[1], 1.0);
+}
+
+TEST(EvaluationCurveScores, PointLabelsAreSamples)
+{
+  // Flagged points 1.5 s off the truth, every s along it.
+  std::vector<Point_3> flagged;
+  for (int i = 0; i <= 40; ++i) flagged.emplace_back(i * s, 1.5 * s, 0);
+  const Curve_scores c = score_curves(sample_points(flagged), samples({line(0, 40 * s)}), s);
+  EXPECT_DOUBLE_EQ(c.precision[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.precision[1], 1.0);
+  EXPECT_DOUBLE_EQ(c.recall[0], 0.0); // 1.5 s or more from every flag
+  EXPECT_DOUBLE_EQ(c.recall[1], 1.0); // at most sqrt(1.5^2 + 0.5^2) = 1.58 s
+  EXPECT_TRUE(std::isnan(c.type_agreement));
+}
+
+TEST(EvaluationCurveScores, NothingDetected)
+{
+  const Curve_scores c = score_curves(Sample_set(), samples({line(0, 40 * s)}), s);
+  EXPECT_TRUE(std::isnan(c.precision[1]));
+  EXPECT_DOUBLE_EQ(c.recall[1], 0.0);
+  EXPECT_DOUBLE_EQ(c.f1[1], 0.0);
+  EXPECT_TRUE(std::isinf(c.err));
+  EXPECT_TRUE(std::isnan(c.mean_distance));
+}
+
+TEST(EvaluationCurveScores, RegionLeavesSamplesOut)
+{
+  // A spurious curve at x > 50 s is outside the scored region; the truth
+  // outside it is not counted either.
+  const Scoring_region region = [](const Point_3& p) { return p.x() <= 45.1 * s; };
+  const Curve_scores c = score_curves(samples({line(0, 40 * s), line(60 * s, 100 * s)}),
+                                      samples({line(0, 100 * s, 0.0, 30 * s), line(0, 40 * s)}), s,
+                                      default_tolerances(), region);
+  EXPECT_DOUBLE_EQ(c.precision[2], 1.0);
+  EXPECT_NEAR(c.recall[2], 161.0 / (161 + 181), 1e-12); // the second truth, of 161 + 181 counted samples
+}
+
+TEST(EvaluationCurveScores, TypeAgreement)
+{
+  const std::vector<Polyline> truth{line(0, 40 * s)};
+  const Curve_scores wrong = score_curves(samples(truth, Feature_type::VALLEY), samples(truth, Feature_type::RIDGE), s);
+  EXPECT_DOUBLE_EQ(wrong.type_agreement, 0.0);
+  EXPECT_DOUBLE_EQ(wrong.f1[0], 1.0); // the scores do not look at types
+}
+
+// ---------------------------------------------------------------------------
+// Junctions.
+
+TEST(EvaluationJunctions, SharedEndsOfThreePolylinesAreAJunction)
+{
+  // A T built as three polylines sharing the identical point (0, 0, 0).
+  const std::vector<Polyline> t{line(0, -20 * s), line(0, 20 * s),
+                                Polyline{Point_3(0, 0, 0), Point_3(0, 10 * s, 0), Point_3(0, 20 * s, 0)}};
+  std::vector<bool> on_interior;
+  const std::vector<Point_3> j = find_junctions(t, 1e-9 * s, &on_interior);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0], Point_3(0, 0, 0));
+  EXPECT_EQ(on_interior, std::vector<bool>{false});
+  const Junction_scores scores = score_junctions(j, {Point_3(s, s, 0)}, 4 * s);
+  EXPECT_EQ(scores.matched, 1u);
+  EXPECT_DOUBLE_EQ(scores.precision(), 1.0);
+  EXPECT_DOUBLE_EQ(scores.recall(), 1.0);
+}
+
+TEST(EvaluationJunctions, EndOnTheInsideOfAnotherPolylineIsAJunction)
+{
+  // The stem ends on the bar between two of its vertices.
+  const std::vector<Polyline> t{Polyline{Point_3(-20 * s, 0, 0), Point_3(20 * s, 0, 0)},
+                                Polyline{Point_3(3 * s, 0, 0), Point_3(3 * s, 20 * s, 0)}};
+  std::vector<bool> on_interior;
+  const std::vector<Point_3> j = find_junctions(t, 1e-9 * s, &on_interior);
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0], Point_3(3 * s, 0, 0));
+  EXPECT_EQ(on_interior, std::vector<bool>{true});
+  // Lifted off the bar by 1e-6 s, it is not.
+  const std::vector<Polyline> apart{t[0], Polyline{Point_3(3 * s, 1e-6 * s, 0), Point_3(3 * s, 20 * s, 0)}};
+  EXPECT_TRUE(find_junctions(apart, 1e-9 * s).empty());
+}
+
+TEST(EvaluationJunctions, TwoEndsOrAClosedCurveAreNotJunctions)
+{
+  const Polyline a = line(0, 20 * s), b = line(20 * s, 40 * s);
+  const Polyline loop{Point_3(0, 0, s), Point_3(s, 0, s), Point_3(s, s, s), Point_3(0, 0, s)};
+  EXPECT_TRUE(find_junctions({a, b, loop}, 1e-9 * s).empty());
+  // A third curve at the closing point of the loop makes one.
+  const Polyline tail{Point_3(0, 0, s), Point_3(-5 * s, 0, s)};
+  EXPECT_EQ(find_junctions({loop, tail}, 1e-9 * s).size(), 1u);
+}
+
+TEST(EvaluationJunctions, MatchingIsOneToOneWithinTheTolerance)
+{
+  // Two detections near one true junction, one true junction far from all.
+  const std::vector<Point_3> detected{Point_3(0, 0, 0), Point_3(2 * s, 0, 0)};
+  const std::vector<Point_3> truth{Point_3(s, 0, 0), Point_3(100 * s, 0, 0)};
+  const Junction_scores scores = score_junctions(detected, truth, 4 * s);
+  EXPECT_EQ(scores.matched, 1u);
+  EXPECT_DOUBLE_EQ(scores.precision(), 0.5);
+  EXPECT_DOUBLE_EQ(scores.recall(), 0.5);
+  // Greedy by distance: the nearest pair first.
+  const Junction_scores two =
+    score_junctions({Point_3(0, 0, 0), Point_3(3.5 * s, 0, 0)}, {Point_3(0.5 * s, 0, 0), Point_3(7 * s, 0, 0)}, 4 * s);
+  EXPECT_EQ(two.matched, 2u);
+  const Junction_scores none = score_junctions({}, {}, 4 * s);
+  EXPECT_TRUE(std::isnan(none.precision()));
+  EXPECT_TRUE(std::isnan(none.recall()));
+}
+
+// ---------------------------------------------------------------------------
+// Fragmentation.
+
+TEST(EvaluationFragmentation, CurveSplitInTwoCountsTwo)
+{
+  const Sample_set truth = samples({line(0, 100 * s), line(0, 100 * s, 50 * s)});
+  const Sample_set detected = samples({line(0, 45 * s, s), line(55 * s, 100 * s, s), line(0, 100 * s, 50 * s)});
+  const Fragmentation_scores f = score_fragmentation(detected, truth, s);
+  EXPECT_EQ(f.truth_curves, 2u);
+  EXPECT_EQ(f.found_curves, 2u);
+  EXPECT_DOUBLE_EQ(f.fragments_per_curve(), 1.5); // 2 and 1
+  EXPECT_DOUBLE_EQ(f.share_found(), 1.0);
+  // The first curve alone, split in two: 2.
+  const Fragmentation_scores g = score_fragmentation(samples({line(0, 45 * s), line(55 * s, 100 * s)}),
+                                                     samples({line(0, 100 * s)}), s);
+  EXPECT_DOUBLE_EQ(g.fragments_per_curve(), 2.0);
+}
+
+TEST(EvaluationFragmentation, MissingCurvesAndSpuriousPolylines)
+{
+  const Sample_set truth = samples({line(0, 100 * s), line(0, 100 * s, 50 * s)});
+  const Sample_set detected = samples({line(0, 100 * s), line(0, 100 * s, 20 * s)});
+  const Fragmentation_scores f = score_fragmentation(detected, truth, s);
+  EXPECT_EQ(f.found_curves, 1u);
+  EXPECT_DOUBLE_EQ(f.share_found(), 0.5);
+  EXPECT_DOUBLE_EQ(f.fragments_per_curve(), 1.0);
+  EXPECT_EQ(f.unassigned_polylines, 1u); // 20 s from both truths
+}
+
+TEST(EvaluationFragmentation, PolylineGoesToTheCurveNearestToMostOfIt)
+{
+  // An L: 30 s along the first truth, then 10 s along the second.
+  const Sample_set truth =
+    samples({line(0, 30 * s), Polyline{Point_3(30 * s, 0, 0), Point_3(30 * s, 40 * s, 0)}});
+  const Sample_set detected =
+    samples({Polyline{Point_3(0, 0, 0), Point_3(30 * s, 0, 0), Point_3(30 * s, 10 * s, 0)}});
+  const Fragmentation_scores f = score_fragmentation(detected, truth, s);
+  EXPECT_EQ(f.found_curves, 1u);
+  EXPECT_DOUBLE_EQ(f.share_found(), 0.5); // merged across the corner: the second is not found
+}
+
+// ---------------------------------------------------------------------------
+// The synthetic shapes: the truth is where the surface says it is.
+
+TEST(EvaluationShapes, TSphereCrestIsTheTruth)
+{
+  const double a = 0.16;
+  const Shape shape = t_sphere(20000, 1, a, 0.08);
+  ASSERT_EQ(shape.points.size(), 20000u);
+  ASSERT_EQ(shape.truth.curves.size(), 3u);
+  for (const Polyline& c : shape.truth.curves)
+    for (const Point_3& p : c) ASSERT_NEAR(std::sqrt((p - CGAL::ORIGIN).squared_length()), 1 + a, 1e-12);
+  // The sampled points nearest to the truth are on the crest, at radius ~1 + a.
+  const Sample_set truth = sample_polylines(shape.truth.curves, shape.truth.types, 0.01);
+  const Nearest_sample nearest(truth);
+  std::size_t near = 0;
+  for (std::size_t i = 0; i < shape.points.size(); ++i) {
+    const Point_3& p = shape.points[i];
+    ASSERT_NEAR(shape.normals[i].squared_length(), 1.0, 1e-9);
+    if (nearest(p).distance < 0.01) {
+      ++near;
+      EXPECT_NEAR(std::sqrt((p - CGAL::ORIGIN).squared_length()), 1 + a, 2e-3);
+    }
+  }
+  EXPECT_GT(near, 50u);
+  // Far from the T, the sphere of radius 1 with the radial normal.
+  for (std::size_t i = 0; i < shape.points.size(); ++i) {
+    const Point_3& p = shape.points[i];
+    if (p.x() < -0.5) {
+      EXPECT_NEAR(std::sqrt((p - CGAL::ORIGIN).squared_length()), 1.0, 1e-9);
+      EXPECT_NEAR(shape.normals[i] * (p - CGAL::ORIGIN), 1.0, 1e-9);
+    }
+  }
+}
+
+TEST(EvaluationShapes, NoiseHasTheRequestedDeviation)
+{
+  const Shape clean = cube(20000, 2);
+  const Shape noisy = with_noise(clean, 0.003, 1002);
+  const double sigma = 0.003 * bounding_box_diagonal(clean.points);
+  double sum2 = 0;
+  for (std::size_t i = 0; i < clean.points.size(); ++i) sum2 += CGAL::squared_distance(clean.points[i], noisy.points[i]);
+  EXPECT_NEAR(std::sqrt(sum2 / (3 * clean.points.size())), sigma, 0.02 * sigma);
+  EXPECT_EQ(with_noise(clean, 0.0, 1002).points, clean.points);
+}
+
+TEST(EvaluationShapes, ParallelRidgesFollowTheProfile)
+{
+  const Shape shape = parallel_ridges(20000, 3);
+  ASSERT_EQ(shape.truth.curves.size(), 5u);
+  ASSERT_TRUE(bool(shape.distance_to_border));
+  // Ridges 3.5 omega = 8.75 s apart, s of the clean sampling (about: the
+  // spacing is predicted from a flat sampling).
+  const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(shape.points, 6);
+  const double D = shape.truth.curves[3].front().x() - shape.truth.curves[1].front().x();
+  EXPECT_NEAR(D / spacing, 8.75, 0.5);
+  EXPECT_EQ(shape.truth.types[1], Feature_type::RIDGE);
+  EXPECT_EQ(shape.truth.types[2], Feature_type::VALLEY);
+}
+
+TEST(EvaluationShapes, FandiskCreases)
+{
+  const std::string file = std::string(FEATURE_CURVES_MODELS_DIR) + "/fandisk.off";
+  std::ifstream probe(file);
+  if (!probe) GTEST_SKIP() << file << " is absent (run scripts/setup.sh)";
+  const Shape shape = fandisk(file, 5000, 4);
+  EXPECT_EQ(shape.points.size(), 5000u);
+  EXPECT_FALSE(shape.truth.junctions.empty());
+  std::size_t ridges = 0, valleys = 0;
+  for (Feature_type t : shape.truth.types) (t == Feature_type::RIDGE ? ridges : valleys)++;
+  EXPECT_GT(ridges, 0u);
+  EXPECT_GT(valleys, 0u);
+  // Every junction is an end of at least three curves.
+  for (const Point_3& j : shape.truth.junctions) {
+    int ends = 0;
+    for (const Polyline& c : shape.truth.curves) ends += (c.front() == j) + (c.back() == j);
+    EXPECT_GE(ends, 3);
+  }
+}
