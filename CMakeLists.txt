@@ -49,6 +49,8 @@ endif()
 if(FEATURE_CURVES_BUILD_TESTS)
   add_subdirectory(test/Feature_curves)
 endif()
-if(FEATURE_CURVES_BUILD_BENCHMARKS)
+# The accuracy evaluation serves both the benchmarks and a quick regression
+# test; the speed benchmarks (Google Benchmark) only with the option.
+if(FEATURE_CURVES_BUILD_BENCHMARKS OR FEATURE_CURVES_BUILD_TESTS)
   add_subdirectory(benchmark/Feature_curves)
 endif()

@@ -1,9 +1,11 @@
-# Benchmarks of Feature_curves.  Added by the top-level CMakeLists.txt when
-# FEATURE_CURVES_BUILD_BENCHMARKS=ON.
+# Benchmarks of Feature_curves.  The top-level CMakeLists.txt adds this folder
+# with the tests (for the accuracy regression test) or with
+# FEATURE_CURVES_BUILD_BENCHMARKS=ON (for everything).
 #
 # evaluate_accuracy: accuracy on synthetic shapes with exact ground truth and on
 # the labelled ABC clouds (evaluation/ holds its shapes and metrics).  It needs
-# only the library; the speed benchmarks (Google Benchmark) will come beside it.
+# only the library; the speed benchmarks (Google Benchmark) come beside it,
+# built only with FEATURE_CURVES_BUILD_BENCHMARKS.
 add_executable(evaluate_accuracy evaluate_accuracy.cpp)
 target_include_directories(evaluate_accuracy PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evaluate_accuracy PRIVATE Feature_curves::Feature_curves)

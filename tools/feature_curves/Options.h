@@ -13,6 +13,7 @@
 #include <CGAL/Feature_curves/internal/Default_parameters.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstddef>
 #include <optional>
@@ -20,6 +21,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace feature_curves_tool {
@@ -83,17 +85,74 @@ struct Parameters
   }
 };
 
+/// When the progress bar is drawn on stderr.
+enum class Progress_mode
+{
+  AUTO,   ///< when stderr is a terminal, once the run has lasted a second
+  ALWAYS, ///< from the start, terminal or not (a line per tenth when not)
+  NEVER
+};
+
+/// How `--render` colours the points.
+enum class Point_colors
+{
+  PLAIN,      ///< one colour, shaded
+  PHASE,      ///< by the last phase each point reached (as `--points`)
+  CANDIDATES, ///< phase 1: ridge and valley candidates
+  FEATURES    ///< phase 2: ridge and valley feature points, rejected candidates light
+};
+
+/// What `--render` draws and from where.
+struct Render_options
+{
+  std::vector<std::array<double, 2>> views = {{30, 20}, {210, 20}}; ///< (azimuth, elevation), degrees
+  bool views_given = false; ///< the first --view replaces the default views
+  int up_axis = 2;          ///< 0, 1, 2: x, y or z up
+  int width = 800, height = 800; ///< of one view, in pixels
+  Point_colors point_colors = Point_colors::PLAIN;
+  bool draw_curves = true;  ///< --render-curves none: false
+  std::string curves_file;  ///< --render-curves FILE: these polylines instead of the detected ones
+  std::string curve_types_file; ///< --render-curve-types: the types of those polylines
+};
+
 /// Everything the tool needs to run.
 struct Options
 {
   std::string input;        ///< INPUT, or the configuration's `file=`
   std::string output;       ///< -o: the polylines
   std::string types_output; ///< --types: one word per polyline
+  std::string ply_output;   ///< --ply: the curves as a PLY of vertices and edges
+  std::string obj_output;   ///< --obj: the curves as OBJ `l` lines
+  std::string points_output; ///< --points: the input points coloured by phase, PLY
+  std::string json_output;  ///< --json: summary of the run
+  std::string render_output; ///< --render: a picture, PNG
   std::string config_file;  ///< --config
+  bool binary = false;      ///< --binary: binary PLY files
   bool help = false;
+  bool version = false;
+  bool quiet = false;       ///< nothing on stdout, no progress bar, no notes; errors only
   bool sequential = false;  ///< Sequential_tag instead of Parallel_if_available_tag
+  Progress_mode progress = Progress_mode::AUTO;
+  Render_options render;
   Parameters parameters;
   std::vector<std::string> notes; ///< remarks for the user (e.g. ignored keys)
+
+  /// The files this run writes, in the order it writes them, with their options.
+  std::vector<std::pair<const char*, std::string>> output_files() const
+  {
+    std::vector<std::pair<const char*, std::string>> files;
+    auto add = [&](const char* option, const std::string& file) {
+      if (!file.empty()) files.emplace_back(option, file);
+    };
+    add("-o", output);
+    add("--types", types_output);
+    add("--ply", ply_output);
+    add("--obj", obj_output);
+    add("--points", points_output);
+    add("--render", render_output);
+    add("--json", json_output);
+    return files;
+  }
 };
 
 /// What a configuration file sets.
