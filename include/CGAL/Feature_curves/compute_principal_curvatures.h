@@ -202,7 +202,8 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
     fit_jet_at(i, points, graph, k, quadric, &r);
     if (r >= 0) residuals.push_back(r);
   }
-  if (residuals.empty()) return 0;
+  // With six points or fewer the quadric interpolates: nothing measures noise.
+  if (residuals.empty() || k <= 6) return 0;
   std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
   return residuals[residuals.size() / 2] * std::sqrt(double(k) / double(k - 6));
 }

@@ -40,13 +40,17 @@ Quadric_jet fit_quadric_jet(std::size_t count, const PointAccess& point)
   Quadric_jet jet;
   if (count < 6) return jet;
 
-  // PCA of the neighbourhood, as CGAL computes it (sums divided as it goes).
+  // PCA of the neighbourhood, as CGAL computes it (sums divided as it goes),
+  // but relative to the query point: CGAL's absolute sums of squares lose
+  // every digit of the spread on a cloud far from the origin.
   const auto p0 = point(0);
+  const double o[3] = {CGAL::to_double(p0.x()), CGAL::to_double(p0.y()), CGAL::to_double(p0.z())};
   double mean[3] = {0, 0, 0}, second[6] = {0, 0, 0, 0, 0, 0};
   const double inv_n = 1.0 / double(count);
   for (std::size_t i = 0; i < count; ++i) {
     const auto p = point(i);
-    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const double c[3] = {CGAL::to_double(p.x()) - o[0], CGAL::to_double(p.y()) - o[1],
+                         CGAL::to_double(p.z()) - o[2]};
     for (int a = 0, m = 0; a < 3; ++a) {
       mean[a] += c[a] * inv_n;
       for (int b = a; b < 3; ++b) second[m++] += c[a] * c[b] * inv_n;
