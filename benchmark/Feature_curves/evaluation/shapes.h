@@ -198,8 +198,12 @@ inline Shape with_noise(const Shape& clean, double fraction, unsigned seed)
   ridge threshold 0.5 / omega of the detector at 50k points (omega = 2.5 times
   the spacing, about 0.03), a Gaussian wide enough (w is about 6 spacings) that
   the jet fit over 24 neighbours resolves it, and the steepest slope of the
-  flanks 0.6 a / w = 1.2.  The foot of the bump is concave but gently
-  (curvature about -3 there), far below the valley threshold.
+  flanks 0.6 a / w = 1.2.  The foot of the bump is concave: at sqrt(3) w
+  from the crest the profile's second derivative is 2 e^-1.5 a / w^2 = 11, so
+  with the slope there (0.77) the curvature across is about -4.6, below the
+  valley threshold of a clean cloud (-14.7) but not of a noisy one, whose
+  larger fits lower the threshold (about -4.8 at 0.3% noise).  These valleys
+  are `ignored`, not scored.
 
   Where bar and stem meet, r = max of the two bumps, so the surface is only
   C0 along the two bisectors of the inner corners of the T (the points
@@ -231,7 +235,7 @@ inline Shape t_sphere(std::size_t n = 50000, unsigned seed = 1, double a = 0.16,
   std::ostringstream d;
   d << "unit sphere with a T of Gaussian ridges (bar " << bar_degrees << " deg, stem " << stem_degrees
     << " deg, a = " << a << ", w = " << w << ", crest curvature ~" << a / (w * w) + 1 / (1 + a)
-    << "); the 2 seams at its inner corners ignored";
+    << "); the 2 seams at its inner corners and the valleys at the feet ignored";
   shape.description = d.str();
 
   // Upper bound of the area element r sqrt(r^2 + r_d^2), r <= 1 + a, |r_d| <= a / w e^-1/2.
@@ -277,6 +281,50 @@ inline Shape t_sphere(std::size_t n = 50000, unsigned seed = 1, double a = 0.16,
       seam.push_back(CGAL::ORIGIN + (1 + a * std::exp(-dist * dist / (2 * w * w))) * u);
     }
     shape.ignored.push_back(seam);
+  }
+  // The feet: a raised ridge is concave on both sides, most at sqrt(3) w from
+  // its crest where the Gaussian profile inflects the most; those are real
+  // valleys of the surface that the thesis' ground truth leaves out, found
+  // when the threshold of the curvature is low enough (as on noisy clouds,
+  // whose larger fits make weaker bends count).  They are `ignored`: pieces
+  // of the curves at sqrt(3) w from each arc (both sides and around the free
+  // ends), kept where no other arc is nearer.
+  const double foot = std::sqrt(3.0) * w;
+  const double foot_radius = 1 + a * std::exp(-1.5);
+  for (const Sphere_arc* arc : {&bar, &stem}) {
+    const Vector_3 normal = CGAL::cross_product(arc->a, arc->b);
+    auto keep_piece = [&](const std::vector<Vector_3>& directions) {
+      Polyline piece;
+      for (const Vector_3& u : directions) {
+        Vector_3 c_bar, c_stem;
+        const double nearest = std::min(bar.distance(u, c_bar), stem.distance(u, c_stem));
+        if (nearest >= foot - 1e-9) {
+          piece.push_back(CGAL::ORIGIN + foot_radius * u);
+        } else {
+          if (piece.size() >= 2) shape.ignored.push_back(piece);
+          piece.clear();
+        }
+      }
+      if (piece.size() >= 2) shape.ignored.push_back(piece);
+    };
+    for (double side : {-1.0, 1.0}) {
+      std::vector<Vector_3> directions;
+      for (std::size_t k = 0; k <= pieces; ++k)
+        directions.push_back(std::cos(foot) * arc->at(arc->length * double(k) / pieces) +
+                             side * std::sin(foot) * normal);
+      keep_piece(directions);
+    }
+    // Around each end: the points at distance `foot` beyond it.
+    for (double t : {0.0, arc->length}) {
+      const Vector_3 end = arc->at(t), outward = t == 0 ? -arc->at(pi / 2) : arc->at(t + pi / 2);
+      std::vector<Vector_3> directions;
+      for (std::size_t k = 0; k <= pieces / 4; ++k) {
+        const double phi = -pi / 2 + pi * double(k) / (pieces / 4);
+        const Vector_3 tangent = std::cos(phi) * outward + std::sin(phi) * normal;
+        directions.push_back(std::cos(foot) * end + std::sin(foot) * tangent);
+      }
+      keep_piece(directions);
+    }
   }
   return shape;
 }

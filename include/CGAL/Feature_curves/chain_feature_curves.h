@@ -304,6 +304,16 @@ private:
     std::vector<Point_3> points;
     for (std::size_t r = 0; r < ends.size(); ++r) {
       if (root(r) != r || members[r].size() < 2) continue;
+      // A ridge end and a valley end whose rays merely cross, with nothing
+      // else there, are no corner (a raised ridge ends beside the valleys at
+      // its foot); a ridge that turns into a valley faces it.
+      if (members[r].size() == 2) {
+        const End &e0 = ends[members[r][0]], &e1 = ends[members[r][1]];
+        if (m_types[e0.curve] != m_types[e1.curve] && !facing(e0, e1)) {
+          --joined;
+          continue;
+        }
+      }
       std::vector<End> cluster;
       for (std::size_t i : members[r]) cluster.push_back(ends[i]);
       clusters.push_back(members[r]);
@@ -361,6 +371,15 @@ private:
     return true;
   }
 
+  // A cut of a curve at `point` (on its segment [segment, segment + 1], at
+  // `parameter`), to which the ends now at `tip` move.
+  struct Split
+  {
+    std::size_t curve, segment;
+    double parameter;
+    Point_3 point, tip;
+  };
+
   // Step 2.  Returns the number of T-junctions made.
   std::size_t join_t_junctions()
   {
@@ -386,46 +405,60 @@ private:
     std::iota(all.begin(), all.end(), 0u);
     const Point_grid<GeomTraits> grid(vertices, all, m_settings.maximum_gap);
 
-    struct Split
-    {
-      std::size_t curve, segment; // the target point lies on segment [segment, segment + 1]
-      double parameter;
-      Point_3 point;
-      std::size_t end_curve;
-      bool end_at_back;
-    };
     std::vector<Split> splits;
+    // The inside point of a curve nearest to `from` that `accept` takes, if
+    // any within `reach`; never near a free end of that curve (meeting ends
+    // there is the business of step 1).
+    auto nearest_inside = [&](const Point_3& from, double reach, auto&& accept, Split& found) {
+      double best = reach;
+      bool any = false;
+      grid.for_each_in_ball(from, reach + longest_segment, [&](std::size_t vi) {
+        const std::size_t c = owner[vi].first, v = owner[vi].second;
+        const Polyline& target = m_polylines[c];
+        if (v + 1 >= target.size()) return;
+        const Point_3 &p = target[v], &q = target[v + 1];
+        const Vector_3 seg = q - p;
+        const double l2 = CGAL::to_double(seg.squared_length());
+        double t = l2 > 0 ? CGAL::to_double((from - p) * seg) / l2 : 0;
+        t = std::min(1.0, std::max(0.0, t));
+        const Point_3 x = p + t * seg;
+        if (!is_closed(target) && (length(x - target.front()) < m_settings.maximum_gap ||
+                                   length(x - target.back()) < m_settings.maximum_gap))
+          return;
+        const double d = length(x - from);
+        if (d < best && accept(c, v, x)) {
+          best = d;
+          found.curve = c;
+          found.segment = v;
+          found.parameter = t;
+          found.point = x;
+          any = true;
+        }
+      });
+      return any;
+    };
+
+    // A free end that points at the inside of a curve of its type.
     for (const End& e : free_ends()) {
       // A stub shorter than the gap it would bridge is no evidence of a branch.
       if (end_count[key(e.point)] != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
         continue;
-      double best = m_settings.maximum_gap;
-      Split found{0, 0, 0, e.point, 0, false};
-      bool any = false;
-      grid.for_each_in_ball(e.point, m_settings.maximum_gap + longest_segment, [&](std::size_t vi) {
-        const std::size_t c = owner[vi].first, v = owner[vi].second;
-        if (m_types[c] != m_types[e.curve] || v + 1 >= m_polylines[c].size()) return;
-        if (c == e.curve && !far_along_curve(e, v)) return;
-        const Point_3 &p = m_polylines[c][v], &q = m_polylines[c][v + 1];
-        const Vector_3 seg = q - p;
-        const double l2 = CGAL::to_double(seg.squared_length());
-        double s = l2 > 0 ? CGAL::to_double((e.point - p) * seg) / l2 : 0;
-        s = std::min(1.0, std::max(0.0, s));
-        const Point_3 x = p + s * seg;
-        // Near the free end of the target it is a meeting of ends, which
-        // step 1 judged; joining there would bypass its tests.
-        const Polyline& target = m_polylines[c];
-        if (!is_closed(target) && (length(x - target.front()) < m_settings.maximum_gap ||
-                                   length(x - target.back()) < m_settings.maximum_gap))
-          return;
-        const double d = length(x - e.point);
-        if (d < best && in_cone(e, x)) {
-          best = d;
-          found = Split{c, v, s, x, e.curve, e.at_back};
-          any = true;
-        }
-      });
-      if (any) splits.push_back(found);
+      Split found{0, 0, 0, e.point, e.point};
+      auto accept = [&](std::size_t c, std::size_t v, const Point_3& x) {
+        return m_types[c] == m_types[e.curve] && (c != e.curve || far_along_curve(e, v)) && in_cone(e, x);
+      };
+      if (nearest_inside(e.point, m_settings.maximum_gap, accept, found)) splits.push_back(found);
+    }
+    // A junction of step 1 that lies on a curve passing through it: the ends
+    // met where that curve runs, so it is split there and joins them.
+    for (const auto& [tip, count] : end_count) {
+      if (count < 2) continue;
+      const Point_3 junction(tip[0], tip[1], tip[2]);
+      Split found{0, 0, 0, junction, junction};
+      auto accept = [&](std::size_t c, std::size_t, const Point_3&) {
+        return !(m_polylines[c].front() == junction || m_polylines[c].back() == junction);
+      };
+      if (nearest_inside(junction, 0.5 * m_settings.maximum_gap, accept, found)) splits.push_back(found);
     }
     return apply_splits(splits);
   }
@@ -443,8 +476,8 @@ private:
     return along > 3 * m_settings.maximum_gap;
   }
 
-  // Returns the number of T-junctions made.
-  template <class Split>
+  // Cuts the target curves and moves the ends at each split's tip onto its
+  // point.  Returns the number of T-junctions made.
   std::size_t apply_splits(std::vector<Split>& splits)
   {
     // Snap targets to a vertex when close, so that several ends meeting one
@@ -460,22 +493,12 @@ private:
           break;
         }
     }
-    // The tip of each moving end, to find its curve again once curves are cut.
-    std::map<std::array<double, 3>, char> moving;
-    std::vector<Point_3> tips;
-    for (const Split& s : splits) {
-      const Polyline& p = m_polylines[s.end_curve];
-      tips.push_back(s.end_at_back ? p.back() : p.front());
-      moving[key(tips.back())] = 1;
-    }
     // A target on the tip of a moving end would be left behind by it.
+    std::map<std::array<double, 3>, char> moving;
+    for (const Split& s : splits) moving[key(s.tip)] = 1;
     std::vector<Split> kept;
-    std::vector<Point_3> kept_tips;
-    for (std::size_t i = 0; i < splits.size(); ++i)
-      if (!moving.count(key(splits[i].point))) {
-        kept.push_back(splits[i]);
-        kept_tips.push_back(tips[i]);
-      }
+    for (const Split& s : splits)
+      if (!moving.count(key(s.point))) kept.push_back(s);
 
     std::vector<std::size_t> order(kept.size());
     std::iota(order.begin(), order.end(), 0);
@@ -489,7 +512,6 @@ private:
     for (std::size_t i = 1; i < sorted.size(); ++i)
       if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= snap)
         sorted[i].point = sorted[i - 1].point;
-    for (std::size_t i = 0; i < sorted.size(); ++i) kept[order[i]].point = sorted[i].point;
 
     std::size_t first = 0;
     while (first < sorted.size()) {
@@ -499,21 +521,23 @@ private:
       first = last;
     }
 
-    std::map<std::array<double, 3>, std::pair<std::size_t, bool>> end_of_tip;
+    // The ends at each tip, found again once curves are cut (a tip is a free
+    // end or a junction of step 1, never a cut point).
+    std::map<std::array<double, 3>, std::vector<std::pair<std::size_t, bool>>> ends_at_tip;
     for (std::size_t c = 0; c < m_polylines.size(); ++c)
       if (!is_closed(m_polylines[c])) {
-        end_of_tip[key(m_polylines[c].front())] = {c, false};
-        end_of_tip[key(m_polylines[c].back())] = {c, true};
+        ends_at_tip[key(m_polylines[c].front())].emplace_back(c, false);
+        ends_at_tip[key(m_polylines[c].back())].emplace_back(c, true);
       }
-    for (std::size_t i = 0; i < kept.size(); ++i) {
-      const auto it = end_of_tip.find(key(kept_tips[i]));
-      if (it != end_of_tip.end()) move_end(it->second.first, it->second.second, kept[i].point);
+    for (const Split& s : sorted) {
+      const auto it = ends_at_tip.find(key(s.tip));
+      if (it == ends_at_tip.end()) continue;
+      for (const auto& [curve, at_back] : it->second) move_end(curve, at_back, s.point);
     }
-    return kept.size();
+    return sorted.size();
   }
 
   // Cuts a curve at the split points [first, last), sorted along it.
-  template <class Split>
   void split_curve(std::size_t curve, const std::vector<Split>& splits, std::size_t first, std::size_t last)
   {
     const Polyline original = m_polylines[curve];
