@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -554,4 +555,34 @@ TEST(DetectFeatureCurvesInput, ParametersOutOfRangeAreRefused)
   EXPECT_NO_THROW(FC::detect_feature_curves(
     cube, FP::combine(CGAL::parameters::neighbor_radius(0.1), FP::ridge_threshold(5.0), FP::valley_threshold(-5.0),
                       FP::number_of_neighbors(12), FP::ellipsoid_ratio(0.5), FP::correlation_threshold(0.7))));
+}
+
+// Rays of ends that are nearly parallel or bend can meet far off the surface;
+// on fandisk's vertices two corners landed 1.7 and 0.9 omega away from every
+// vertex before junctions were kept on the surface.  Brute force here, apart
+// from the grid the library uses.
+TEST(DetectFeatureCurvesJunctions, FandiskJunctionsLieOnTheCloud)
+{
+  const std::string file = std::string(FEATURE_CURVES_MODELS_DIR) + "/fandisk.off";
+  std::ifstream in(file);
+  if (!in) GTEST_SKIP() << file << " is missing (scripts/setup.sh unpacks it)";
+  std::string header;
+  std::size_t vertices = 0, faces = 0, edges = 0;
+  in >> header >> vertices >> faces >> edges;
+  ASSERT_EQ(header, "OFF");
+  std::vector<Point_3> points(vertices);
+  for (Point_3& p : points) {
+    double x, y, z;
+    in >> x >> y >> z;
+    p = Point_3(x, y, z);
+  }
+  ASSERT_TRUE(in) << file;
+  const auto network = FC::detect_feature_curves<CGAL::Sequential_tag>(points);
+  const double omega = network.statistics.neighbor_radius;
+  ASSERT_GE(network.junctions.size(), 6u);
+  for (const Point_3& j : network.junctions) {
+    double nearest = HUGE_VAL;
+    for (const Point_3& p : points) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(p, j)));
+    EXPECT_LE(nearest, omega) << "junction " << j << " is " << nearest / omega << " omega off the cloud";
+  }
 }

@@ -12,6 +12,7 @@
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/grow_feature_curves.h>
 #include <CGAL/Feature_curves/internal/Default_parameters.h>
+#include <CGAL/Feature_curves/internal/Point_grid.h>
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/Feature_curves/select_feature_candidates.h>
 
@@ -56,6 +57,43 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
     std::size_t i = 0;
     for (const auto& item : points) put(map, item, values[unique_index[i++]]);
   }
+}
+
+// Puts back on the surface the junctions that the chainer placed farther than
+// `radius` from every candidate point: rays of nearly parallel or bending ends
+// can meet in the air, and no corner lies where the cloud has no crease.  Such
+// a junction moves to its nearest candidate, in every curve that shares it.
+template <class GT>
+std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& points,
+                                      const std::vector<Feature_type>& candidates, double radius,
+                                      Feature_curve_network<GT>& curves)
+{
+  typedef typename GT::Point_3 Point_3;
+  std::vector<std::uint32_t> members;
+  for (std::uint32_t i = 0; i < candidates.size(); ++i)
+    if (candidates[i] != Feature_type::NONE) members.push_back(i);
+  if (members.empty() || curves.junctions.empty()) return 0;
+  const Point_grid<GT> grid(points, members, radius);
+  std::size_t moved = 0;
+  for (Point_3& junction : curves.junctions) {
+    bool near = false;
+    grid.for_each_in_ball(junction, radius, [&](std::size_t) { near = true; });
+    if (near) continue;
+    double best = HUGE_VAL;
+    std::uint32_t nearest = members.front();
+    for (std::uint32_t i : members) {
+      const double d = CGAL::to_double(CGAL::squared_distance(points[i], junction));
+      if (d < best) best = d, nearest = i;
+    }
+    const Point_3 old = junction;
+    junction = points[nearest];
+    for (auto& polyline : curves.polylines) {
+      if (polyline.front() == old) polyline.front() = junction;
+      if (polyline.back() == old) polyline.back() = junction;
+    }
+    ++moved;
+  }
+  return moved;
 }
 
 } // namespace internal
@@ -205,6 +243,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   {
     internal::Phase_timer timer(stats.phase_seconds[3]);
     internal::Curve_chainer<GT>(chaining).run(curves);
+    internal::keep_junctions_on_surface(pts, candidates, stats.neighbor_radius, curves);
   }
   if (!progress.report(1.0)) return interrupted();
 
