@@ -1,6 +1,10 @@
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+
 add_executable(feature_curves main.cpp)
-target_link_libraries(feature_curves PRIVATE Feature_curves::Feature_curves)
-install(TARGETS feature_curves RUNTIME DESTINATION bin)
+target_link_libraries(feature_curves PRIVATE Feature_curves::Feature_curves PNG::PNG Threads::Threads)
+target_compile_definitions(feature_curves PRIVATE FEATURE_CURVES_VERSION="${PROJECT_VERSION}")
+install(TARGETS feature_curves RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(NOT FEATURE_CURVES_BUILD_TESTS)
   return()
@@ -12,10 +16,19 @@ endif()
 # every input format, plus malformed files.
 set(data ${CMAKE_CURRENT_BINARY_DIR}/test_data)
 file(MAKE_DIRECTORY ${data})
+set(out ${CMAKE_CURRENT_BINARY_DIR}/test_output)
+file(MAKE_DIRECTORY ${out})
 set(xyz "# the cube [-20, 20]^3\n\n")
 set(pwn "")
 set(obj "# the cube [-20, 20]^3, vertices only\n")
+set(obj_vn "# the cube, a normal after each vertex\n")
+set(obj_faces "")          # the vertices of the cube
+set(obj_face_normals "")   # one normal per side of the cube
+set(obj_face_list "")      # quads of 4 consecutive vertices of one side, with the side's normal
+set(ply_extra "")          # x y z nx ny nz quality label
+set(ply_plain "")          # x y z
 set(count 0)
+set(side_index 0)
 foreach(axis 0 1 2)
   foreach(side -20 20)
     if(side LESS 0)
@@ -23,6 +36,7 @@ foreach(axis 0 1 2)
     else()
       set(normal 1)
     endif()
+    math(EXPR side_index "${side_index} + 1")
     foreach(i RANGE 19)
       math(EXPR a "2 * ${i} - 19")
       foreach(j RANGE 19)
@@ -40,12 +54,46 @@ foreach(axis 0 1 2)
         string(APPEND xyz "${p} extra columns\n")
         string(APPEND pwn "${p} ${n}\n")
         string(APPEND obj "v ${p}\n")
+        string(APPEND obj_vn "v ${p}\nvn ${n}\n")
+        string(APPEND obj_faces "v ${p}\n")
+        string(APPEND ply_extra "${p} ${n} 0.${j} ${side_index}\n")
+        string(APPEND ply_plain "${p}\n")
         math(EXPR count "${count} + 1")
+        math(EXPR corner "${count} % 4")
+        if(corner EQUAL 0)
+          math(EXPR v1 "${count} - 3")
+          math(EXPR v2 "${count} - 2")
+          math(EXPR v3 "${count} - 1")
+          string(APPEND obj_face_list
+                 "f ${v1}//${side_index} ${v2}//${side_index} ${v3}//${side_index} ${count}//${side_index}\n")
+        endif()
       endforeach()
     endforeach()
+    string(APPEND obj_face_normals "vn ${n}\n")
   endforeach()
 endforeach()
 file(WRITE ${data}/cube.xyz "${xyz}")
+file(WRITE ${data}/cube_vn.obj "${obj_vn}")
+file(WRITE ${data}/cube_faces.obj "${obj_faces}${obj_face_normals}${obj_face_list}")
+file(WRITE ${data}/cube_extra.ply "ply\nformat ascii 1.0\ncomment extra properties\nelement vertex ${count}\n"
+     "property float x\nproperty float y\nproperty float z\nproperty float nx\nproperty float ny\n"
+     "property float nz\nproperty float quality\nproperty int label\nend_header\n${ply_extra}")
+file(WRITE ${data}/cube_plain.ply "ply\nformat ascii 1.0\nelement vertex ${count}\nproperty double x\n"
+     "property double y\nproperty double z\nend_header\n${ply_plain}")
+set(ply_header "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\nend_header\n")
+file(WRITE ${data}/bad_value.ply "${ply_header}0 0 0\n1 0 0\n0 x 0\n1 1 1\n")
+file(WRITE ${data}/short_line.ply "${ply_header}0 0 0\n1 0\n0 1 0\n1 1 1\n")
+file(WRITE ${data}/truncated.ply "${ply_header}0 0 0\n1 0 0\n")
+file(WRITE ${data}/not_ply.ply "plx\nformat ascii 1.0\n")
+file(WRITE ${data}/no_xyz.ply "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nend_header\n0 0\n")
+file(WRITE ${data}/truncated_binary.ply "ply\nformat binary_little_endian 1.0\nelement vertex 40\nproperty double x\n"
+     "property double y\nproperty double z\nend_header\nabc")
+file(WRITE ${data}/bad_face.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")
+file(WRITE ${data}/given.polylines.txt "3 -20 -20 20 0 -20 20 20 -20 20\n2 -20 20 20 20 20 20\n")
+file(WRITE ${data}/given.types "ridge\nvalley\n")
+file(WRITE ${data}/short.types "ridge\n")
+file(WRITE ${data}/bad_word.types "ridge\ncrest\n")
+file(WRITE ${data}/bad.polylines.txt "3 -20 -20 20 0 -20 20 20 -20 20\n2 0 0 0 1 1\n")
 file(WRITE ${data}/cube.pwn "${pwn}")
 file(WRITE ${data}/cube.obj "${obj}f 1 2 3\n")
 file(WRITE ${data}/cube.ply "ply\nformat ascii 1.0\nelement vertex ${count}\nproperty double x\n"
@@ -62,66 +110,40 @@ file(WRITE ${data}/cube.cfg "# the thesis' configuration\nfile = ${data}/cube.xy
      "ground_truth = cube_labels.txt\n")
 file(WRITE ${data}/unknown_key.cfg "kappa = 2\n\nradius_of_doom = 3\n")
 
-# Runs the command after "--" and checks its exit status (EXPECTED_STATUS), that
-# stdout + stderr match EXPECTED_OUTPUT, that a failure prints exactly one line
-# on stderr, and that the files of EXISTING_FILES exist and those of
-# ABSENT_FILES ('|'-separated) do not.
-set(check_script ${CMAKE_CURRENT_BINARY_DIR}/run_and_check.cmake)
-file(WRITE ${check_script} [=[
-set(command "")
-set(after FALSE)
-math(EXPR last "${CMAKE_ARGC} - 1")
-foreach(i RANGE ${last})
-  if(after)
-    list(APPEND command "${CMAKE_ARGV${i}}")
-  elseif(CMAKE_ARGV${i} STREQUAL "--")
-    set(after TRUE)
-  endif()
-endforeach()
-string(REPLACE "|" ";" EXISTING_FILES "${EXISTING_FILES}")
-string(REPLACE "|" ";" ABSENT_FILES "${ABSENT_FILES}")
-foreach(f ${EXISTING_FILES} ${ABSENT_FILES})
-  file(REMOVE ${f})
-endforeach()
-execute_process(COMMAND ${command} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
-string(REPLACE ";" " " shown "${command}")
-set(report "command: ${shown}\nstdout:\n${out}\nstderr:\n${err}")
-if(NOT status STREQUAL EXPECTED_STATUS)
-  message(FATAL_ERROR "exit status ${status}, expected ${EXPECTED_STATUS}\n${report}")
-endif()
-if(DEFINED EXPECTED_OUTPUT AND NOT "${out}${err}" MATCHES "${EXPECTED_OUTPUT}")
-  message(FATAL_ERROR "the output does not match '${EXPECTED_OUTPUT}'\n${report}")
-endif()
-if(NOT status EQUAL 0 AND NOT err MATCHES "^feature_curves: error: [^\n]*\n$")
-  message(FATAL_ERROR "a failure must print one line 'feature_curves: error: ...' on stderr\n${report}")
-endif()
-foreach(f ${EXISTING_FILES})
-  if(NOT EXISTS ${f})
-    message(FATAL_ERROR "${f} was not written\n${report}")
-  endif()
-endforeach()
-foreach(f ${ABSENT_FILES})
-  if(EXISTS ${f})
-    message(FATAL_ERROR "${f} should not exist after a failure\n${report}")
-  endif()
-endforeach()
-]=])
+# The checks of every end-to-end test (see the scripts for what they check).
+set(check_script ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_and_check.cmake)
+set(check_files_script ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_files.cmake)
 
-# feature_curves_cli_test(NAME STATUS REGEX [EXISTING files...] [ABSENT files...] ARGS args...)
+# feature_curves_cli_test(NAME STATUS REGEX [EXISTING files...] [ABSENT files...]
+#                         [PRESERVED files...] ARGS args...)
+# runs the tool; every test also checks that no temporary file of the files it
+# names is left.  The files of EXISTING can then be checked by
+# feature_curves_file_test(NAME FILE REGEX...), which runs after it.
 function(feature_curves_cli_test name status regex)
-  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "EXISTING;ABSENT;ARGS")
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "EXISTING;ABSENT;PRESERVED;ARGS;ARGS_AS_IS")
+  # ARGS_AS_IS: the whole command, for a tool run through another program.
+  set(command $<TARGET_FILE:feature_curves> ${arg_ARGS})
+  if(arg_ARGS_AS_IS)
+    set(command ${arg_ARGS_AS_IS})
+  endif()
   string(REPLACE ";" "|" existing "${arg_EXISTING}")
   string(REPLACE ";" "|" absent "${arg_ABSENT}")
+  string(REPLACE ";" "|" preserved "${arg_PRESERVED}")
   add_test(NAME feature_curves_cli_${name}
            COMMAND ${CMAKE_COMMAND} -DEXPECTED_STATUS=${status} "-DEXPECTED_OUTPUT=${regex}"
-                   "-DEXISTING_FILES=${existing}" "-DABSENT_FILES=${absent}"
-                   -P ${check_script} -- $<TARGET_FILE:feature_curves> ${arg_ARGS}
+                   "-DEXISTING_FILES=${existing}" "-DABSENT_FILES=${absent}" "-DPRESERVED_FILES=${preserved}"
+                   -P ${check_script} -- ${command}
            WORKING_DIRECTORY ${data})
-  set_tests_properties(feature_curves_cli_${name} PROPERTIES TIMEOUT 120)
+  set_tests_properties(feature_curves_cli_${name} PROPERTIES TIMEOUT 120
+                       FIXTURES_SETUP feature_curves_cli_${name})
 endfunction()
 
-set(out ${CMAKE_CURRENT_BINARY_DIR}/test_output)
-file(MAKE_DIRECTORY ${out})
+function(feature_curves_file_test name)
+  add_test(NAME feature_curves_cli_${name}_files
+           COMMAND ${CMAKE_COMMAND} -P ${check_files_script} -- ${ARGN})
+  set_tests_properties(feature_curves_cli_${name}_files PROPERTIES FIXTURES_REQUIRED feature_curves_cli_${name})
+endfunction()
+
 set(cube_curves "curves +[1-9][0-9]* polylines \\([1-9][0-9]* ridges, 0 valleys\\)")
 
 feature_curves_cli_test(help 0 "--neighbors.*--min-length.*--no-join-tees.*Exit status" ARGS --help)
@@ -175,3 +197,195 @@ feature_curves_cli_test(too_few_neighbors 3 "number_of_neighbors must be an inte
   ARGS cube.xyz -o ${out}/x.polylines.txt --neighbors 3)
 feature_curves_cli_test(unwritable_output 4 "cannot write"
   ARGS cube.xyz -o ${out}/no_such_folder/x.polylines.txt)
+
+# Inputs: PLY without normals, PLY with extra properties (kept by --points),
+# OBJ with normals in order and through faces, a malformed OBJ face.
+feature_curves_cli_test(ply_without_normals 0 "${count} points.*without normals.*${cube_curves}"
+  ARGS cube_plain.ply -o ${out}/cube_plain.polylines.txt)
+feature_curves_cli_test(obj_normals_in_order 0 "${count} points.*with normals.*${cube_curves}"
+  ARGS cube_vn.obj -o ${out}/cube_vn.polylines.txt)
+feature_curves_cli_test(obj_normals_by_faces 0 "${count} points.*with normals.*${cube_curves}"
+  ARGS cube_faces.obj -o ${out}/cube_faces.polylines.txt)
+feature_curves_cli_test(obj_bad_face 2 "'bad_face.obj', line 4: face: vertex index 7 refers to no vertex"
+  ARGS bad_face.obj -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_bad_value 2 "'bad_value.ply', line 10: vertex 3: value 2 'x' is not a number"
+  ARGS bad_value.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_short_line 2 "'short_line.ply', line 9: vertex 2: expected 3 values, found 2"
+  ARGS short_line.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_truncated 2 "'truncated.ply': the header declares 4 vertices but the file ends after 2"
+  ARGS truncated.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_not_ply 2 "'not_ply.ply', line 1: not a PLY file"
+  ARGS not_ply.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_no_z 2 "'no_xyz.ply': the vertices of the PLY file have no property z"
+  ARGS no_xyz.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_truncated_binary 2 "declares 40 vertices \\(960 bytes\\) but the file holds 3 bytes"
+  ARGS truncated_binary.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_extra_properties 0 "${count} points.*with normals"
+  EXISTING ${out}/extra_points.ply
+  ARGS cube_extra.ply --points ${out}/extra_points.ply)
+feature_curves_file_test(ply_extra_properties
+  ${out}/extra_points.ply "^ply\nformat ascii 1.0\n.*element vertex ${count}\n.*property float quality\nproperty int label\n"
+  ${out}/extra_points.ply "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar phase\nproperty uchar feature_type\nend_header\n"
+  ${out}/extra_points.ply "property double nx\nproperty double ny\nproperty double nz\n")
+
+# Every output of one run, then their content.
+feature_curves_cli_test(all_outputs 0
+  "${cube_curves}.*wrote +.*all.polylines.txt\nwrote +.*all.types\nwrote +.*all_curves.ply\nwrote +.*all_curves.obj\nwrote +.*all_points.ply\nwrote +.*all.png\nwrote +.*all.json\n$"
+  EXISTING ${out}/all.polylines.txt ${out}/all.types ${out}/all_curves.ply ${out}/all_curves.obj
+           ${out}/all_points.ply ${out}/all.png ${out}/all.json
+  ARGS cube.pwn -o ${out}/all.polylines.txt --types ${out}/all.types --ply ${out}/all_curves.ply
+       --obj ${out}/all_curves.obj --points ${out}/all_points.ply --render ${out}/all.png
+       --render-size 64x48 --json ${out}/all.json)
+feature_curves_file_test(all_outputs
+  ${out}/all.types "^(ridge\n)+$"
+  ${out}/all_curves.ply "^ply\nformat ascii 1.0\n(comment [^\n]*\n)*element vertex [1-9][0-9]*\nproperty double x\nproperty double y\nproperty double z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nelement edge [1-9][0-9]*\nproperty int vertex1\nproperty int vertex2\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nproperty int curve\nproperty uchar type\nend_header\n"
+  ${out}/all_curves.ply "\n[0-9]+ [0-9]+ 200 30 30 0 1\n"
+  ${out}/all_curves.obj "\nv -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+\n.*\ng ridges\nl [0-9]+ [0-9]+"
+  ${out}/all_curves.obj "!g valleys"
+  ${out}/all_points.ply "element vertex ${count}\nproperty double x\nproperty double y\nproperty double z\nproperty double nx\nproperty double ny\nproperty double nz\nproperty uchar red"
+  ${out}/all_points.ply "\n-?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ 200 30 30 3 1 \n"
+  ${out}/all_points.ply "\n-?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ -?[0-9.e-]+ 190 190 190 0 0 \n"
+  ${out}/all.png "hex:^89504e470d0a1a0a0000000d49484452000000800000003008020000"
+  ${out}/all.json "^{\n  \"tool\": \"feature_curves\",\n  \"version\": \"${PROJECT_VERSION}\","
+  ${out}/all.json "\"points\": ${count}, *\n.*\"normals\": true"
+  ${out}/all.json "\"number_of_neighbors\": {\"value\": [1-9][0-9]*, \"default\": true}"
+  ${out}/all.json "\"neighbor_radius\": {\"value\": [0-9.e-]+, \"default\": true}"
+  ${out}/all.json "\"correlation_radius\": {\"value\": [0-9.e-]+, \"default\": true}"
+  ${out}/all.json "\"join_t_junctions\": {\"value\": true, \"default\": true}"
+  ${out}/all.json "\"counts\": {\n    \"candidates\": [1-9][0-9]*,\n    \"feature_points\": [1-9][0-9]*,"
+  ${out}/all.json "\"valleys\": 0,"
+  ${out}/all.json "\"seconds\": {\n    \"reading\": [0-9.e-]+,\n    \"phase_1\": [0-9.e-]+,\n    \"phase_2\": [0-9.e-]+,\n    \"phase_3\": [0-9.e-]+,\n    \"phase_4\": [0-9.e-]+,"
+  ${out}/all.json "{\"option\": \"--render\", \"file\": \"[^\"]*all.png\"}"
+  ${out}/all.json "\n}\n$")
+# The parameters in the summary are those used, given or not.
+feature_curves_cli_test(json_given_parameters 0 "omega 5,"
+  EXISTING ${out}/given.json
+  ARGS cube.xyz --json ${out}/given.json --radius 5 --no-join-tees --heuristic incremental --upper-bound inf
+       --lower-bound -0.05 --min-length 10)
+feature_curves_file_test(json_given_parameters
+  ${out}/given.json "\"neighbor_radius\": {\"value\": 5, \"default\": false}"
+  ${out}/given.json "\"correlation_radius\": {\"value\": 15, \"default\": true}"
+  ${out}/given.json "\"maximum_gap_length\": {\"value\": 20, \"default\": true}"
+  ${out}/given.json "\"minimum_curve_length\": {\"value\": 10, \"default\": false}"
+  ${out}/given.json "\"ridge_threshold\": {\"value\": \"inf\", \"default\": false}"
+  ${out}/given.json "\"join_t_junctions\": {\"value\": false, \"default\": false}"
+  ${out}/given.json "\"neighborhood_policy\": {\"value\": \"Growing_sphere_neighborhood\", \"default\": false}"
+  ${out}/given.json "\"curves\": 0,")
+
+# Binary PLY: written with --binary, and read back (normals and extra properties kept).
+feature_curves_cli_test(binary_ply 0 "${cube_curves}"
+  EXISTING ${out}/binary_points.ply ${out}/binary_curves.ply
+  ARGS cube_extra.ply --points ${out}/binary_points.ply --ply ${out}/binary_curves.ply --binary)
+feature_curves_file_test(binary_ply
+  ${out}/binary_points.ply "^ply\nformat binary_little_endian 1.0\n.*property float quality\nproperty int label\n.*end_header\n"
+  ${out}/binary_curves.ply "^ply\nformat binary_little_endian 1.0\n.*element edge [1-9]")
+feature_curves_cli_test(read_binary_ply 0 "${count} points.*with normals.*${cube_curves}"
+  EXISTING ${out}/rebinary_points.ply
+  ARGS ${out}/binary_points.ply --points ${out}/rebinary_points.ply)
+set_tests_properties(feature_curves_cli_read_binary_ply PROPERTIES FIXTURES_REQUIRED feature_curves_cli_binary_ply)
+feature_curves_file_test(read_binary_ply
+  ${out}/rebinary_points.ply "^ply\nformat ascii 1.0\n.*property float quality\nproperty int label\n.*property uchar red\n"
+  ${out}/rebinary_points.ply "!phase\n.*phase\n")
+
+# Pictures: views, up axis, size, point colours, curves given or none.
+feature_curves_cli_test(render_views 0 "wrote +.*views.png"
+  EXISTING ${out}/views.png
+  ARGS cube.xyz --render ${out}/views.png --view 0,0 --view 90,45 --view=-30,-90 --up-axis y --render-size 40x30
+       --render-points phase)
+# Three views of 40 x 30: 120 x 30 pixels.
+feature_curves_file_test(render_views ${out}/views.png "hex:^89504e470d0a1a0a0000000d49484452000000780000001e")
+foreach(mode plain candidates features)
+  feature_curves_cli_test(render_points_${mode} 0 "wrote +.*points_${mode}.png" EXISTING ${out}/points_${mode}.png
+    ARGS cube.pwn --render ${out}/points_${mode}.png --render-points ${mode} --render-curves none --render-size 32)
+endforeach()
+feature_curves_cli_test(render_given_curves 0 "wrote +.*given_curves.png" EXISTING ${out}/given_curves.png
+  ARGS cube.xyz --render ${out}/given_curves.png --render-curves given.polylines.txt --render-curve-types given.types
+       --render-size 32)
+feature_curves_cli_test(render_given_curves_untyped 0 "wrote +.*untyped.png" EXISTING ${out}/untyped.png
+  ARGS cube.xyz --render ${out}/untyped.png --render-curves given.polylines.txt --render-size 32)
+feature_curves_cli_test(render_missing_curves 2 "'missing.polylines.txt': cannot read polylines"
+  ABSENT ${out}/missing_curves.png
+  ARGS cube.xyz --render ${out}/missing_curves.png --render-curves missing.polylines.txt)
+feature_curves_cli_test(render_bad_curves 2 "bad.polylines.txt, line 2: expected 2 points"
+  ARGS cube.xyz --render ${out}/x.png --render-curves bad.polylines.txt)
+feature_curves_cli_test(render_types_count 2 "'short.types': 1 types for 2 polylines"
+  ARGS cube.xyz --render ${out}/x.png --render-curves given.polylines.txt --render-curve-types short.types)
+feature_curves_cli_test(render_bad_type 2 "'bad_word.types', line 2: 'crest' is not a type"
+  ARGS cube.xyz --render ${out}/x.png --render-curves given.polylines.txt --render-curve-types bad_word.types)
+
+# Running: quiet, progress, version.
+feature_curves_cli_test(quiet 0 "^$" EXISTING ${out}/quiet.polylines.txt
+  ARGS --config cube.cfg -o ${out}/quiet.polylines.txt --quiet)
+feature_curves_cli_test(quiet_short 0 "^$" ARGS cube.xyz -q -o ${out}/quiet_short.polylines.txt)
+feature_curves_cli_test(progress_always 0
+  "feature_curves \\[#+\\] 100%  [0-9.]+ s\n"
+  ARGS cube.xyz -o ${out}/progress.polylines.txt --progress always)
+feature_curves_cli_test(progress_auto_not_a_terminal 0 "^[^%]*$"
+  ARGS cube.xyz -o ${out}/progress_auto.polylines.txt)
+feature_curves_cli_test(progress_never 0 "^[^%]*$"
+  ARGS cube.xyz -o ${out}/progress_never.polylines.txt --progress never)
+# On a terminal (script(1) gives the tool one), the bar is redrawn in place and
+# erased at the end; it needs a run of some length: the armadillo, sequential.
+find_program(FEATURE_CURVES_SCRIPT script)
+if(FEATURE_CURVES_SCRIPT AND EXISTS ${FEATURE_CURVES_MODELS_DIR}/armadillo.off)
+  feature_curves_cli_test(progress_terminal 0
+    "\rfeature_curves \\[#* *\\] +[0-9]+%  [0-9.]+ s\r.*\r +\rinput  "
+    ARGS_AS_IS ${FEATURE_CURVES_SCRIPT} -qec
+    "$<TARGET_FILE:feature_curves> ${FEATURE_CURVES_MODELS_DIR}/armadillo.off -o ${out}/terminal.polylines.txt --sequential --progress always"
+    /dev/null)
+endif()
+feature_curves_cli_test(version 0 "^feature_curves ${PROJECT_VERSION} \\(CGAL [0-9.]+\\)\n$" ARGS --version)
+feature_curves_cli_test(help_outputs 0
+  "--ply FILE.*--obj FILE.*--points FILE.*--json FILE.*--binary.*--render FILE.*--view AZ,EL.*--up-axis.*--render-size.*--render-points.*--render-curves.*--render-curve-types.*--progress WHEN.*--quiet.*--version.*130  interrupted"
+  ARGS --help)
+
+# Usage errors of the new options.
+feature_curves_cli_test(view_without_render 1 "need --render FILE.png" ARGS cube.xyz -o ${out}/x.polylines.txt --view 0,0)
+feature_curves_cli_test(bad_view 1 "option --view: '30' is not AZIMUTH,ELEVATION"
+  ARGS cube.xyz --render ${out}/x.png --view 30)
+feature_curves_cli_test(bad_elevation 1 "the elevation '100' is not in \\[-90, 90\\]"
+  ARGS cube.xyz --render ${out}/x.png --view 30,100)
+feature_curves_cli_test(bad_render_size 1 "option --render-size: '8x8' is not WIDTH or WIDTHxHEIGHT"
+  ARGS cube.xyz --render ${out}/x.png --render-size 8x8)
+feature_curves_cli_test(bad_up_axis 1 "option --up-axis: 'w' is not one of x, y, z"
+  ARGS cube.xyz --render ${out}/x.png --up-axis w)
+feature_curves_cli_test(bad_render_points 1 "'normals' is not one of plain, phase, candidates, features"
+  ARGS cube.xyz --render ${out}/x.png --render-points normals)
+feature_curves_cli_test(types_without_curves 1 "option --render-curve-types needs --render-curves FILE"
+  ARGS cube.xyz --render ${out}/x.png --render-curve-types given.types)
+feature_curves_cli_test(bad_progress 1 "option --progress: 'sometimes' is not one of auto, always, never"
+  ARGS cube.xyz -o ${out}/x.polylines.txt --progress sometimes)
+feature_curves_cli_test(same_file_twice 1 "options -o and --ply name the same file"
+  ARGS cube.xyz -o ${out}/same.txt --ply ${out}/same.txt)
+feature_curves_cli_test(no_output 1 "missing -o OUTPUT.polylines.txt, or another output" ARGS cube.xyz --binary)
+
+# Atomic outputs: a failed run leaves existing files as they were and no
+# temporary file; a successful one replaces them.
+feature_curves_cli_test(refused_keeps_files 3 "neighbor_radius_factor must be positive"
+  PRESERVED ${out}/kept.polylines.txt ${out}/kept.ply ${out}/kept.json ${out}/kept.png
+  ARGS cube.xyz -o ${out}/kept.polylines.txt --ply ${out}/kept.ply --json ${out}/kept.json
+       --render ${out}/kept.png --kappa -1)
+feature_curves_cli_test(unwritable_keeps_files 4 "cannot write '.*no_such_folder/x.json'"
+  PRESERVED ${out}/kept_too.polylines.txt
+  ARGS cube.xyz -o ${out}/kept_too.polylines.txt --json ${out}/no_such_folder/x.json)
+feature_curves_cli_test(output_is_a_folder 4 "cannot write '.*test_output': it is a folder"
+  PRESERVED ${out}/kept_three.polylines.txt
+  ARGS cube.xyz -o ${out}/kept_three.polylines.txt --ply ${out})
+feature_curves_cli_test(bad_input_keeps_files 2 "malformed.xyz', line 4"
+  PRESERVED ${out}/kept_four.polylines.txt
+  ARGS malformed.xyz -o ${out}/kept_four.polylines.txt)
+feature_curves_cli_test(replaces_files 0 "${cube_curves}"
+  EXISTING ${out}/replaced.polylines.txt
+  ARGS cube.xyz -o ${out}/replaced.polylines.txt)
+feature_curves_file_test(replaces_files ${out}/replaced.polylines.txt "^[0-9]+ -?[0-9]")
+
+# Unit tests of the tool's headers (writers, progress bar, picture, new options).
+find_package(GTest QUIET)
+if(GTest_FOUND)
+  include(GoogleTest)
+  add_executable(test_feature_curves_tool tests/test_feature_curves_tool.cpp)
+  target_include_directories(test_feature_curves_tool PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_feature_curves_tool PRIVATE Feature_curves::Feature_curves PNG::PNG
+                        GTest::gtest GTest::gtest_main Threads::Threads)
+  gtest_discover_tests(test_feature_curves_tool DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endif()

@@ -270,6 +270,38 @@ inline std::string config_key(const char* option_name)
   return key;
 }
 
+// "AZ,EL" in degrees: the azimuth around the up axis, the elevation above the
+// horizontal plane, in [-90, 90].
+inline std::array<double, 2> parse_view(std::string_view value)
+{
+  namespace io = CGAL::Feature_curves::IO::internal;
+  const std::size_t comma = value.find(',');
+  std::array<double, 2> view = {0, 0};
+  if (comma == std::string_view::npos ||
+      io::parse_double(value.substr(0, comma), view[0]) != Number_status::OK ||
+      io::parse_double(value.substr(comma + 1), view[1]) != Number_status::OK)
+    throw Usage_error("option --view: " + quote(value) + " is not AZIMUTH,ELEVATION in degrees (e.g. 30,20)");
+  if (!(view[1] >= -90 && view[1] <= 90))
+    throw Usage_error("option --view: the elevation " + quote(value.substr(comma + 1)) + " is not in [-90, 90]");
+  return view;
+}
+
+// "W" or "WxH", in pixels, each in [16, 8192].
+inline void parse_size(std::string_view value, int& width, int& height)
+{
+  namespace io = CGAL::Feature_curves::IO::internal;
+  const std::size_t x = std::min(value.find('x'), value.size());
+  long long w = 0, h = 0;
+  const bool ok = io::parse_integer(value.substr(0, x), w) == Number_status::OK &&
+                  (x == value.size() ? (h = w, true)
+                                     : io::parse_integer(value.substr(x + 1), h) == Number_status::OK);
+  if (!ok || w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw Usage_error("option --render-size: " + quote(value) +
+                      " is not WIDTH or WIDTHxHEIGHT in pixels, each in [16, 8192]");
+  width = int(w);
+  height = int(h);
+}
+
 } // namespace internal
 
 /// The table of the detection parameters, in the order of `--help`.
@@ -390,9 +422,57 @@ inline Options parse_command_line(const std::vector<std::string>& arguments)
     } else if (name == "--config") {
       options.config_file = value();
       if (options.config_file.empty()) throw Usage_error("option --config needs a file name");
-    } else if (name == "--sequential") {
+    } else if (name == "--ply" || name == "--obj" || name == "--points" || name == "--json" ||
+               name == "--render" || name == "--render-curve-types") {
+      std::string& file = name == "--ply"      ? options.ply_output
+                        : name == "--obj"      ? options.obj_output
+                        : name == "--points"   ? options.points_output
+                        : name == "--json"     ? options.json_output
+                        : name == "--render"   ? options.render_output
+                                               : options.render.curve_types_file;
+      file = value();
+      if (file.empty()) throw Usage_error("option " + name + " needs a file name");
+    } else if (name == "--sequential" || name == "--binary" || name == "-q" || name == "--quiet" ||
+               name == "--version") {
       no_value();
-      options.sequential = true;
+      bool& flag = name == "--sequential" ? options.sequential
+                 : name == "--binary"     ? options.binary
+                 : name == "--version"    ? options.version
+                                          : options.quiet;
+      flag = true;
+    } else if (name == "--progress") {
+      const std::string v = internal::lower(value());
+      if (v == "auto") options.progress = Progress_mode::AUTO;
+      else if (v == "always") options.progress = Progress_mode::ALWAYS;
+      else if (v == "never") options.progress = Progress_mode::NEVER;
+      else throw Usage_error("option --progress: " + internal::quote(v) + " is not one of auto, always, never");
+    } else if (name == "--view") {
+      const std::array<double, 2> view = internal::parse_view(value());
+      if (!options.render.views_given) options.render.views.clear();
+      options.render.views_given = true;
+      options.render.views.push_back(view);
+    } else if (name == "--up-axis") {
+      const std::string v = internal::lower(value());
+      if (v == "x") options.render.up_axis = 0;
+      else if (v == "y") options.render.up_axis = 1;
+      else if (v == "z") options.render.up_axis = 2;
+      else throw Usage_error("option --up-axis: " + internal::quote(v) + " is not one of x, y, z");
+    } else if (name == "--render-size") {
+      internal::parse_size(value(), options.render.width, options.render.height);
+    } else if (name == "--render-points") {
+      const std::string v = internal::lower(value());
+      if (v == "plain") options.render.point_colors = Point_colors::PLAIN;
+      else if (v == "phase") options.render.point_colors = Point_colors::PHASE;
+      else if (v == "candidates") options.render.point_colors = Point_colors::CANDIDATES;
+      else if (v == "features") options.render.point_colors = Point_colors::FEATURES;
+      else
+        throw Usage_error("option --render-points: " + internal::quote(v) +
+                          " is not one of plain, phase, candidates, features");
+    } else if (name == "--render-curves") {
+      const std::string v = value();
+      if (v.empty()) throw Usage_error("option --render-curves needs 'detected', 'none' or a file name");
+      options.render.draw_curves = v != "none";
+      options.render.curves_file = v == "none" || v == "detected" ? std::string() : v;
     } else if (const Parameter_option* o = find_parameter_option(name)) {
       std::string v;
       if (o->metavar) v = value();
@@ -473,16 +553,45 @@ inline void apply_configuration(const Configuration& configuration, Options& opt
   options.notes.insert(options.notes.end(), configuration.notes.begin(), configuration.notes.end());
 }
 
-/// \throws Usage_error if the input or the output is missing (not needed with --help).
+/// \throws Usage_error if the input or every output is missing (not needed with
+/// --help or --version), if two outputs are the same file, or if options of the
+/// picture are given without --render.
 inline void check_complete(const Options& options)
 {
-  if (options.help) return;
+  if (options.help || options.version) return;
   if (options.input.empty()) throw Usage_error("missing INPUT (see --help)");
-  if (options.output.empty()) throw Usage_error("missing -o OUTPUT.polylines.txt (see --help)");
+  const auto files = options.output_files();
+  if (files.empty())
+    throw Usage_error("missing -o OUTPUT.polylines.txt, or another output (--ply, --obj, --points, --json, "
+                      "--render; see --help)");
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (files[i].second == files[j].second)
+        throw Usage_error("options " + std::string(files[j].first) + " and " + files[i].first +
+                          " name the same file " + internal::quote(files[i].second));
+  const Render_options defaults;
+  const Render_options& r = options.render;
+  if (options.render_output.empty() &&
+      (r.views_given || r.up_axis != defaults.up_axis || r.width != defaults.width || r.height != defaults.height ||
+       r.point_colors != defaults.point_colors || !r.draw_curves || !r.curves_file.empty() ||
+       !r.curve_types_file.empty()))
+    throw Usage_error("the options --view, --up-axis, --render-size, --render-points, --render-curves and "
+                      "--render-curve-types need --render FILE.png");
+  if (!r.curve_types_file.empty() && r.curves_file.empty())
+    throw Usage_error("option --render-curve-types needs --render-curves FILE");
 }
 
 /// Exit statuses of the tool.
-enum class Exit_status : int { SUCCESS = 0, USAGE = 1, INPUT = 2, REFUSED = 3, OUTPUT = 4, INTERNAL = 5 };
+enum class Exit_status : int
+{
+  SUCCESS = 0,
+  USAGE = 1,
+  INPUT = 2,
+  REFUSED = 3,
+  OUTPUT = 4,
+  INTERNAL = 5,
+  INTERRUPTED = 130 ///< 128 + SIGINT, as shells report a process stopped by Ctrl-C
+};
 
 namespace internal {
 
@@ -530,22 +639,61 @@ inline std::string help_text(const std::string& program)
     internal::wrap(s, text, 0, 0);
   };
 
-  s << "Usage: " << program << " INPUT -o OUTPUT.polylines.txt [options]\n";
+  s << "Usage: " << program << " INPUT -o OUTPUT.polylines.txt [options]\n"
+    << "       " << program << " INPUT --render PICTURE.png [--ply CURVES.ply] [options]\n";
   paragraph("Detects the ridge and valley curves of a point cloud "
-            "(CGAL::Feature_curves::detect_feature_curves) and writes them as polylines.");
+            "(CGAL::Feature_curves::detect_feature_curves) and writes them as polylines, as files that "
+            "MeshLab, CloudCompare and other viewers open, and as a picture.  At least one output is needed.");
   paragraph("INPUT, by extension: .xyz (x y z per line; extra columns ignored; blank lines and '#' "
             "comments skipped), .pwn (x y z nx ny nz: the normals orient the curvatures), .ply "
-            "(normals used when present), .off and .obj (the vertices of the mesh).");
-  s << "\nInput and output:\n";
-  row("-o, --output FILE", "the polylines, in CGAL's format: one per line, n x1 y1 z1 ... xn yn zn "
-                           "(required)");
+            "(ASCII or binary; normals used when present, other vertex properties kept for --points), "
+            ".off and .obj (the vertices of the mesh; normals used from NOFF, and from OBJ when every vertex "
+            "gets one).");
+  s << "\nOutputs (each written to a temporary file in its folder, then renamed: a failed or interrupted "
+       "run\nleaves every existing file as it was and no partial file):\n";
+  row("-o, --output FILE", "the polylines, in CGAL's format: one per line, n x1 y1 z1 ... xn yn zn");
   row("--types FILE", "the type of each polyline, 'ridge' or 'valley', one per line in the same order");
+  row("--ply FILE", "the curves as a PLY of vertices and edges, ridges red, valleys blue (per-vertex and "
+                    "per-edge colours; edges also carry their curve's index and type: 1 ridge, 2 valley); "
+                    "curves that meet share the vertex");
+  row("--obj FILE", "the curves as OBJ 'l' lines, in groups 'ridges' and 'valleys'; curves that meet share "
+                    "the vertex");
+  row("--points FILE", "the input points as a PLY, with their normals and other properties, coloured by the "
+                       "last phase they reached: grey none, yellow candidate (phase 1), orange feature point "
+                       "(phase 2), red on a ridge or blue on a valley (within omega of a curve of the point's "
+                       "type); also properties 'phase' (0 to 3) and 'feature_type' (0 none, 1 ridge, 2 valley)");
+  row("--json FILE", "a summary: version, input, every parameter as used (and whether it was a default), "
+                     "scale, counts of each phase, times, outputs");
+  row("--binary", "write the PLY files in binary (little-endian) rather than ASCII");
   row("--config FILE", "the thesis' configuration file: key=value lines, '#' comments; keys file (INPUT "
                        "when none is given on the command line, relative to the working directory), "
                        "kappa, lower_bound, upper_bound, heuristic, join_tees (true|false), "
                        "ground_truth (ignored), and every parameter below by its long name with '_' "
                        "for '-' (max_gap=...). The command line overrides the file.");
+
+  s << "\nPicture (headless: no display needed):\n";
+  row("--render FILE", "draw the points (shaded splats) and the curves (ridges red, valleys blue, junctions "
+                       "black) into a PNG, one view beside the other");
+  row("--view AZ,EL", "a viewpoint: azimuth around the up axis and elevation, in degrees; repeat for more "
+                      "views [default: 30,20 and 210,20]");
+  row("--up-axis AXIS", "x, y or z: the axis that points up in the picture (the Stanford bunny and armadillo "
+                        "are y-up) [default: z]");
+  row("--render-size W[xH]", "size of one view in pixels, 16 to 8192 [default: 800x800]");
+  row("--render-points MODE", "colour of the points: plain, phase (as --points), candidates (phase 1: "
+                              "ridge and valley candidates), features (phase 2: feature points, rejected "
+                              "candidates pale) [default: plain]");
+  row("--render-curves WHAT", "detected, none, or a .polylines.txt file to draw instead of the detected "
+                              "curves (e.g. the output of an earlier run) [default: detected]");
+  row("--render-curve-types FILE", "the types of the curves of --render-curves FILE, as --types writes "
+                                   "them (without it they are drawn in black)");
+
+  s << "\nRunning:\n";
   row("--sequential", "run on one thread (default: in parallel when TBB is available)");
+  row("--progress WHEN", "progress bar on stderr: auto (when stderr is a terminal and the run lasts more "
+                         "than a second), always (on a terminal from the start, elsewhere one line per "
+                         "tenth), never [default: auto]");
+  row("-q, --quiet", "print nothing but errors: no report, no progress bar, no notes");
+  row("--version", "print the version and exit");
   row("-h, --help", "print this help and exit");
 
   s << "\nDetection parameters, with [the default; the named parameter of detect_feature_curves].\n"
@@ -561,20 +709,23 @@ inline std::string help_text(const std::string& program)
             "an integer where an integer is expected; the library checks the ranges. Options take their "
             "value as the next argument or after '=' (--kappa=3); '--' ends the options.");
   paragraph("Prints the time of each of the four phases, the counts of input points, candidates, "
-            "feature points, polylines (ridges, valleys) and junctions, and the spacing and omega used.");
+            "feature points, polylines (ridges, valleys) and junctions, the spacing and omega used, and "
+            "the files written.  Ctrl-C stops the run cleanly.");
   s << "\nExit status:\n";
   auto status = [&](Exit_status e, const char* meaning) {
     s << "  " << code(e) << "  ";
-    internal::wrap(s, meaning, 5, 5);
+    internal::wrap(s, meaning, 4 + std::to_string(code(e)).size(), 5);
   };
   status(Exit_status::SUCCESS, "success");
   status(Exit_status::USAGE, "usage error: unknown option, missing or malformed value, bad configuration "
-                             "file, missing INPUT or -o");
-  status(Exit_status::INPUT, "input file missing, unreadable, of unknown type, malformed or without points");
+                             "file, missing INPUT or output");
+  status(Exit_status::INPUT, "input file (or a file of --render-curves) missing, unreadable, of unknown type, "
+                            "malformed or without points");
   status(Exit_status::REFUSED, "parameters or input refused by the library (its Invalid_input_error message "
                                "is printed)");
   status(Exit_status::OUTPUT, "an output file cannot be written");
   status(Exit_status::INTERNAL, "unexpected error");
+  status(Exit_status::INTERRUPTED, "interrupted (Ctrl-C, SIGTERM): nothing written");
   return s.str();
 }
 
