@@ -19,6 +19,8 @@ set(FEATURE_CURVES_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/build/models"
 set(FEATURE_CURVES_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data"
     CACHE PATH "Optional developer data (abc_labeled/, meshes/)")
 
+include(GNUInstallDirs)
+
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB QUIET)
@@ -39,8 +41,49 @@ if(TARGET CGAL::TBB_support)
   target_link_libraries(Feature_curves INTERFACE CGAL::TBB_support)
 endif()
 
+# Installation: `cmake --install` puts the headers under include/, the tool
+# under bin/, and a package configuration under lib/cmake/Feature_curves/, so
+# that another project does find_package(Feature_curves) and links the one
+# target Feature_curves::Feature_curves, which brings CGAL, Eigen and TBB.
+# Components: Feature_curves_development (headers, configuration), Feature_curves_tool.
+include(CMakePackageConfigHelpers)
+set(FEATURE_CURVES_CGAL_MINIMUM 5.5)
+set(FEATURE_CURVES_EIGEN_MINIMUM 3.3)
+if(TARGET CGAL::TBB_support)
+  set(FEATURE_CURVES_WITH_TBB ON)
+else()
+  set(FEATURE_CURVES_WITH_TBB OFF)
+endif()
+set(FEATURE_CURVES_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Feature_curves)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        COMPONENT Feature_curves_development FILES_MATCHING PATTERN "*.h")
+install(TARGETS Feature_curves EXPORT Feature_curvesTargets COMPONENT Feature_curves_development)
+install(EXPORT Feature_curvesTargets NAMESPACE Feature_curves:: DESTINATION ${FEATURE_CURVES_CMAKE_DIR}
+        COMPONENT Feature_curves_development)
+configure_package_config_file(cmake/Feature_curvesConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Feature_curvesConfig.cmake
+  INSTALL_DESTINATION ${FEATURE_CURVES_CMAKE_DIR}
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Feature_curvesConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Feature_curvesConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Feature_curvesConfigVersion.cmake
+        DESTINATION ${FEATURE_CURVES_CMAKE_DIR} COMPONENT Feature_curves_development)
+
 if(FEATURE_CURVES_BUILD_TESTS)
   enable_testing()
+  # Packaging: install the development component into a temporary prefix, then
+  # configure, build and run test/Feature_curves/consumer against it.
+  add_test(NAME feature_curves_install_and_consume
+           COMMAND ${CMAKE_COMMAND}
+                   -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/test/Feature_curves/consumer
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test
+                   -DGENERATOR=${CMAKE_GENERATOR}
+                   -DCGAL_DIR=${CGAL_DIR} -DEigen3_DIR=${Eigen3_DIR} -DTBB_DIR=${TBB_DIR}
+                   -DEXPECTED_WITH_TBB=${FEATURE_CURVES_WITH_TBB}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/test/Feature_curves/consumer/install_and_consume.cmake)
+  set_tests_properties(feature_curves_install_and_consume PROPERTIES TIMEOUT 600)
 endif()
 add_subdirectory(tools/feature_curves)
 if(FEATURE_CURVES_BUILD_EXAMPLES)
@@ -49,6 +92,8 @@ endif()
 if(FEATURE_CURVES_BUILD_TESTS)
   add_subdirectory(test/Feature_curves)
 endif()
+# The reference manual (Doxygen), and the test that fails on any warning.
+add_subdirectory(doc/Feature_curves)
 # The accuracy evaluation serves both the benchmarks and a quick regression
 # test; the speed benchmarks (Google Benchmark) only with the option.
 if(FEATURE_CURVES_BUILD_BENCHMARKS OR FEATURE_CURVES_BUILD_TESTS)

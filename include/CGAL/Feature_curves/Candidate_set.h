@@ -21,14 +21,20 @@ template <class GeomTraits>
 class Candidate_set
 {
 public:
+  /// The geometric traits class (a CGAL kernel).
   typedef GeomTraits Geom_traits;
+  /// Number type of the traits.
   typedef typename GeomTraits::FT FT;
+  /// Point type of the traits.
   typedef typename GeomTraits::Point_3 Point_3;
+  /// Vector type of the traits.
   typedef typename GeomTraits::Vector_3 Vector_3;
 
   /// Neighbourhoods with fewer points than this are not linear (linearity 0).
   static constexpr std::size_t minimum_neighborhood_size = 5;
 
+  /// The candidates `members` (indices into `points`, all of one type) and the
+  /// parameters of phase 2; `points` and `curvatures` must outlive the set.
   Candidate_set(const std::vector<Point_3>& points,
                 const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
                 std::vector<std::uint32_t> members, FT correlation_radius, FT ellipsoid_ratio,

@@ -43,15 +43,23 @@ struct Detection_statistics
 template <class GeomTraits>
 struct Feature_curve_network
 {
+  /// Point type of the vertices.
   typedef typename GeomTraits::Point_3 Point_3;
+  /// One curve: its vertices in order.
   typedef std::vector<Point_3> Polyline;
 
+  /// The curves.
   std::vector<Polyline> polylines;
+  /// The type of each curve, `Feature_type::RIDGE` or `Feature_type::VALLEY`.
   std::vector<Feature_type> types;
+  /// The points where three or more curve ends meet.
   std::vector<Point_3> junctions;
+  /// Counts and timings of the run that found the curves.
   Detection_statistics statistics;
 
+  /// The number of curves.
   std::size_t size() const { return polylines.size(); }
+  /// Whether there is no curve.
   bool empty() const { return polylines.empty(); }
 };
 

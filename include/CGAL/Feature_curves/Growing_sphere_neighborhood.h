@@ -26,6 +26,9 @@ namespace Feature_curves {
 class Growing_sphere_neighborhood
 {
 public:
+  /// A sphere grown from `initial_fraction * delta`, in (0, 1], to `delta` in
+  /// `number_of_steps` steps, at least 1.
+  /// \throws Invalid_input_error when a value is out of range.
   explicit Growing_sphere_neighborhood(double initial_fraction = 0.5, unsigned number_of_steps = 6)
     : m_initial_fraction(initial_fraction), m_steps(number_of_steps)
   {
@@ -35,7 +38,9 @@ public:
       throw Invalid_input_error("Growing_sphere_neighborhood: number_of_steps must be at least 1");
   }
 
+  /// The first radius, as a fraction of `delta`.
   double initial_fraction() const { return m_initial_fraction; }
+  /// The number of radii tried.
   unsigned number_of_steps() const { return m_steps; }
 
   /// The linearity at the first radius that passes the threshold, else the

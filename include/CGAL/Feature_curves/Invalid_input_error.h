@@ -17,6 +17,7 @@ namespace Feature_curves {
 class Invalid_input_error : public std::invalid_argument
 {
 public:
+  /// `what()` is "Feature_curves: " followed by `message`.
   explicit Invalid_input_error(const std::string& message)
     : std::invalid_argument("Feature_curves: " + message)
   {}

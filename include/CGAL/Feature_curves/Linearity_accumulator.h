@@ -32,11 +32,15 @@ template <class GeomTraits>
 class Linearity_accumulator
 {
 public:
+  /// Number type of the traits.
   typedef typename GeomTraits::FT FT;
+  /// Point type of the traits.
   typedef typename GeomTraits::Point_3 Point_3;
 
+  /// An empty accumulator; coordinates are taken relative to `origin`.
   explicit Linearity_accumulator(const Point_3& origin = Point_3(0, 0, 0)) : m_origin(origin) {}
 
+  /// Adds the point `p`.
   void add(const Point_3& p)
   {
     const double d[3] = {CGAL::to_double(p.x() - m_origin.x()), CGAL::to_double(p.y() - m_origin.y()),
@@ -49,6 +53,7 @@ public:
     }
   }
 
+  /// The number of points added.
   std::size_t size() const { return m_count; }
 
   /// The two largest eigenvalues of the covariance, largest first, and its

@@ -22,6 +22,8 @@ class Oriented_ellipsoid_neighborhood
 {
 public:
   template <class CandidateSet>
+  /// The linearity of the candidates inside the spheroid of candidate `i`, 0 if
+  /// it holds fewer than `CandidateSet::minimum_neighborhood_size`.
   typename CandidateSet::FT linearity(std::size_t i, const CandidateSet& candidates) const
   {
     typedef typename CandidateSet::FT FT;

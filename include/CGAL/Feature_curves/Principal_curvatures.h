@@ -31,7 +31,9 @@ enum class Feature_type : unsigned char { NONE = 0, RIDGE = 1, VALLEY = 2 };
 template <class GeomTraits>
 struct Principal_curvatures
 {
+  /// Number type of the traits.
   typedef typename GeomTraits::FT FT;
+  /// Vector type of the traits.
   typedef typename GeomTraits::Vector_3 Vector_3;
 
   FT k_max = FT(0);   ///< larger principal curvature
@@ -39,6 +41,7 @@ struct Principal_curvatures
   Vector_3 d_max = Vector_3(0, 0, 0);  ///< unit principal direction of `k_max`
   Vector_3 d_min = Vector_3(0, 0, 0);  ///< unit principal direction of `k_min`
   Vector_3 normal = Vector_3(0, 0, 0); ///< unit normal, consistently oriented
+  /// Whether the fit succeeded; `false` for a degenerate neighbourhood.
   bool valid = false;
 
   /// The principal curvature of larger magnitude, the thesis' k_i.

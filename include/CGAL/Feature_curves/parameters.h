@@ -47,7 +47,9 @@ using CGAL::parameters::is_default_parameter;
     return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(v);      \
   }
 
-/// \ingroup PkgFeatureCurvesNamedParameters
+/// \addtogroup PkgFeatureCurvesNamedParameters
+/// @{
+
 /// Number `k` of nearest neighbours of each point, the point itself included,
 /// used by the jet fit of phase 1.
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(number_of_neighbors)
@@ -79,6 +81,7 @@ CGAL_FEATURE_CURVES_NAMED_PARAMETER(principal_curvatures_map)
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(candidate_map)
 /// Output: property map receiving the `Feature_type` of each point after phase 2.
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(feature_point_map)
+/// @}
 
 #undef CGAL_FEATURE_CURVES_NAMED_PARAMETER
 

@@ -1,0 +1,41 @@
+# The reference manual, built by Doxygen (Debian's doxygen, installed by
+# scripts/setup.sh):
+#   cmake --build build --target Feature_curves_doc   ->  build/doc/Feature_curves/html/index.html
+# and the test feature_curves_doxygen, which builds it and fails on any warning.
+# The command lines that the manual shows come from make_images.sh, which
+# renders its pictures: the test feature_curves_manual_commands runs it (into
+# the build tree) so that they keep working.
+set(models_for_images bunny00.off armadillo.off fandisk.off)
+set(have_models TRUE)
+foreach(model ${models_for_images})
+  if(NOT EXISTS ${FEATURE_CURVES_MODELS_DIR}/${model})
+    set(have_models FALSE)
+  endif()
+endforeach()
+find_program(FEATURE_CURVES_BASH bash)
+if(FEATURE_CURVES_BUILD_TESTS AND FEATURE_CURVES_BUILD_EXAMPLES AND have_models AND FEATURE_CURVES_BASH)
+  add_test(NAME feature_curves_manual_commands
+           COMMAND ${FEATURE_CURVES_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/make_images.sh
+                   ${CMAKE_CURRENT_BINARY_DIR}/images ${CMAKE_BINARY_DIR} ${FEATURE_CURVES_MODELS_DIR})
+  set_tests_properties(feature_curves_manual_commands PROPERTIES TIMEOUT 300)
+elseif(FEATURE_CURVES_BUILD_TESTS)
+  message(STATUS "Feature_curves: the models or bash are missing, test feature_curves_manual_commands skipped")
+endif()
+
+find_package(Doxygen QUIET)
+if(NOT DOXYGEN_EXECUTABLE)
+  message(STATUS "Feature_curves: doxygen not found (scripts/setup.sh installs it): "
+                 "no target Feature_curves_doc, test feature_curves_doxygen skipped")
+  return()
+endif()
+
+set(run_doxygen ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOC_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                -DOUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -DVERSION=${PROJECT_VERSION}
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/run_doxygen.cmake)
+add_custom_target(Feature_curves_doc COMMAND ${run_doxygen} VERBATIM
+                  COMMENT "Building the reference manual in ${CMAKE_CURRENT_BINARY_DIR}/html")
+
+if(FEATURE_CURVES_BUILD_TESTS)
+  add_test(NAME feature_curves_doxygen COMMAND ${run_doxygen})
+  set_tests_properties(feature_curves_doxygen PROPERTIES TIMEOUT 300)
+endif()

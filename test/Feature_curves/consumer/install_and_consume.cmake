@@ -1,0 +1,65 @@
+# Run by the test feature_curves_install_and_consume (cmake -P):
+#   1. installs the development component of the build BUILD_DIR into WORK_DIR/prefix;
+#   2. configures the consumer project CONSUMER_SOURCE_DIR against that prefix
+#      only (no package registry, no source tree), and checks that the package
+#      was found there;
+#   3. builds it and runs it.
+foreach(v BUILD_DIR CONSUMER_SOURCE_DIR WORK_DIR)
+  if(NOT ${v})
+    message(FATAL_ERROR "${v} is not set")
+  endif()
+endforeach()
+set(prefix ${WORK_DIR}/prefix)
+set(build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+function(step name)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(REPLACE ";" " " shown "${ARGN}")
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${name} failed (${status}): ${shown}\n${out}\n${err}")
+  endif()
+  message(STATUS "${name}: ok")
+  set(step_output "${out}${err}" PARENT_SCOPE)
+endfunction()
+
+step("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --component Feature_curves_development)
+foreach(f include/CGAL/Feature_curves/detect_feature_curves.h
+          include/CGAL/Feature_curves/internal/Progress.h)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "the installation lacks ${f}")
+  endif()
+endforeach()
+file(GLOB_RECURSE config ${prefix}/*/Feature_curvesConfig.cmake)
+if(NOT config)
+  message(FATAL_ERROR "the installation lacks Feature_curvesConfig.cmake")
+endif()
+
+set(hints "")
+foreach(d CGAL_DIR Eigen3_DIR TBB_DIR)
+  if(${d} AND NOT ${d} MATCHES "NOTFOUND")
+    list(APPEND hints -D${d}=${${d}})
+  endif()
+endforeach()
+set(generator "")
+if(GENERATOR)
+  set(generator -G ${GENERATOR})
+endif()
+step("configure" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${build} ${generator}
+     -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_BUILD_TYPE=Release ${hints})
+string(FIND "${step_output}" "found in ${prefix}/" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the consumer did not find the installed package in ${prefix}:\n${step_output}")
+endif()
+string(FIND "${step_output}" "headers in ${prefix}/include" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "the package's headers are not those installed in ${prefix}:\n${step_output}")
+endif()
+
+step("build" ${CMAKE_COMMAND} --build ${build})
+step("run" ${build}/consumer)
+message(STATUS "consumer said: ${step_output}")
+if(EXPECTED_WITH_TBB AND NOT step_output MATCHES "TBB: ON")
+  message(FATAL_ERROR "the package was built with TBB but its target did not bring TBB to the consumer")
+endif()
