@@ -31,6 +31,9 @@ enum minimum_curve_length_t { minimum_curve_length };
 enum principal_curvatures_map_t { principal_curvatures_map };
 enum candidate_map_t { candidate_map };
 enum feature_point_map_t { feature_point_map };
+enum fitting_tolerance_t { fitting_tolerance };
+enum corner_angle_t { corner_angle };
+enum maximum_control_points_t { maximum_control_points };
 } // namespace internal_np
 /// \endcond
 
@@ -81,6 +84,13 @@ CGAL_FEATURE_CURVES_NAMED_PARAMETER(principal_curvatures_map)
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(candidate_map)
 /// Output: property map receiving the `Feature_type` of each point after phase 2.
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(feature_point_map)
+/// `fit_parametric_curves()`: the largest distance, both ways, between a fitted
+/// segment and its piece of polyline, in average spacings.
+CGAL_FEATURE_CURVES_NAMED_PARAMETER(fitting_tolerance)
+/// `fit_parametric_curves()`: the turn, in degrees, above which a polyline is split at a corner.
+CGAL_FEATURE_CURVES_NAMED_PARAMETER(corner_angle)
+/// `fit_parametric_curves()`: the most control points a fitted B-spline may get.
+CGAL_FEATURE_CURVES_NAMED_PARAMETER(maximum_control_points)
 /// @}
 
 #undef CGAL_FEATURE_CURVES_NAMED_PARAMETER

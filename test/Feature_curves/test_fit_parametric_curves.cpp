@@ -1,0 +1,700 @@
+// Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
+// an arc, a helix and a sine wave recover their type and parameters; a sharp
+// corner splits a polyline into two lines; junctions stay junctions (bitwise
+// identical end points); a closed square opens at its corners; the cube of
+// detect_feature_curves() gives 12 lines meeting in 8 corners; sampling back;
+// the named parameters are read; bad input is refused.
+#include <CGAL/Feature_curves/fit_parametric_curves.h>
+#include <CGAL/Feature_curves/detect_feature_curves.h>
+
+#include "feature_shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <random>
+#include <vector>
+
+namespace FC = CGAL::Feature_curves;
+namespace FP = CGAL::Feature_curves::parameters;
+using namespace feature_curves_testing;
+
+namespace {
+
+typedef FC::Parametric_curve_network<Kernel> Parametric_network;
+typedef FC::Parametric_segment<Kernel> Parametric_segment;
+typedef FC::Parametric_curve_type Curve_type;
+
+const double pi = 3.14159265358979323846;
+const double not_a_number = std::numeric_limits<double>::quiet_NaN();
+const double infinity = std::numeric_limits<double>::infinity();
+
+// The synthetic polylines: vertices about s apart, moved by isotropic
+// Gaussian noise of 0.15 s per coordinate.  The default tolerance is 2 s.
+const double s = 0.05;
+const double noise = 0.15 * s;
+
+double degrees(double radians) { return radians * 180.0 / pi; }
+
+// The angle between two directions, in degrees, ignoring their senses.
+double line_angle(const Vector_3& a, const Vector_3& b)
+{
+  const double c = std::abs(CGAL::to_double(a * b)) / (norm(a) * norm(b));
+  return degrees(std::acos(std::min(1.0, c)));
+}
+
+double vector_angle(const Vector_3& a, const Vector_3& b)
+{
+  const double c = CGAL::to_double(a * b) / (norm(a) * norm(b));
+  return degrees(std::acos(std::max(-1.0, std::min(1.0, c))));
+}
+
+// Moves every vertex but the listed ones by Gaussian noise (fixed seed).
+Polyline noisy(Polyline p, unsigned seed, double sigma = noise, bool keep_ends = false)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, sigma);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (keep_ends && (i == 0 || i + 1 == p.size())) continue;
+    p[i] = p[i] + Vector_3(g(rng), g(rng), g(rng));
+  }
+  return p;
+}
+
+// A unit frame (e1, e2, n) of a tilted plane, n = e1 x e2.
+struct Frame
+{
+  Vector_3 e1, e2, n;
+};
+
+Frame tilted_frame()
+{
+  const Vector_3 n = unit(Vector_3(1, 2, 3));
+  const Vector_3 e1 = unit(CGAL::cross_product(n, Vector_3(0, 0, 1)));
+  return {e1, CGAL::cross_product(n, e1), n};
+}
+
+// Points of the circle of `center` and radius r in the frame's plane, from
+// angle `from` counterclockwise around n to `to`, about s apart.
+Polyline arc_polyline(const Point_3& center, double r, const Frame& f, double from, double to)
+{
+  const std::size_t parts = std::size_t(std::ceil(r * (to - from) / s));
+  Polyline p;
+  for (std::size_t i = 0; i <= parts; ++i) {
+    const double a = from + (to - from) * double(i) / double(parts);
+    p.push_back(center + r * std::cos(a) * f.e1 + r * std::sin(a) * f.e2);
+  }
+  return p;
+}
+
+// The helix (r cos t, r sin t, c t), t in [0, t1], about s apart.
+struct Helix
+{
+  double r = 0.5, c = 0.15, t1 = 2.5 * pi;
+  Point_3 at(double t) const { return Point_3(r * std::cos(t), r * std::sin(t), c * t); }
+  double length() const { return t1 * std::sqrt(r * r + c * c); }
+  Polyline polyline() const
+  {
+    const std::size_t parts = std::size_t(std::ceil(length() / s));
+    Polyline p;
+    for (std::size_t i = 0; i <= parts; ++i) p.push_back(at(t1 * double(i) / double(parts)));
+    return p;
+  }
+  // Distance from p to the helix, by dense sampling and refinement.
+  double distance_to(const Point_3& p) const
+  {
+    const std::size_t n = 4000;
+    double best = infinity, best_t = 0;
+    for (std::size_t i = 0; i <= n; ++i) {
+      const double t = t1 * double(i) / double(n);
+      const double d = distance(p, at(t));
+      if (d < best) {
+        best = d;
+        best_t = t;
+      }
+    }
+    for (double h = t1 / double(n); h > 1e-9; h *= 0.5)
+      for (double t : {best_t - h, best_t + h})
+        if (t >= 0 && t <= t1 && distance(p, at(t)) < best) {
+          best = distance(p, at(t));
+          best_t = t;
+        }
+    return best;
+  }
+};
+
+// The largest distance from a dense sampling of a segment to a curve.
+template <class Distance>
+double max_distance_of_samples(const Parametric_segment& seg, Distance distance_to_truth)
+{
+  double worst = 0;
+  for (const Point_3& p : seg.sample(0.25 * s)) worst = std::max(worst, distance_to_truth(p));
+  return worst;
+}
+
+bool bitwise_equal(const Point_3& a, const Point_3& b)
+{
+  const double x[3] = {a.x(), a.y(), a.z()}, y[3] = {b.x(), b.y(), b.z()};
+  return std::memcmp(x, y, sizeof(x)) == 0;
+}
+
+Parametric_network fit(const std::vector<Polyline>& polylines)
+{
+  return FC::fit_parametric_curves(make_network(polylines), s);
+}
+
+void print_segment(const char* name, const Parametric_segment& seg)
+{
+  static const char* names[] = {"LINE", "CIRCULAR_ARC", "CUBIC_BSPLINE"};
+  std::cout << "[ measured ] " << name << ": " << names[int(seg.type)] << ", fitting error "
+            << seg.fitting_error / s << " s, " << seg.number_of_outliers << " outliers of "
+            << seg.number_of_vertices << " vertices";
+  if (seg.type == Curve_type::CIRCULAR_ARC)
+    std::cout << ", radius " << seg.radius << ", angle " << degrees(seg.angle) << " deg";
+  if (seg.type == Curve_type::CUBIC_BSPLINE) std::cout << ", " << seg.control_points.size() << " control points";
+  std::cout << "\n";
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// Each type recovered with its parameters.
+
+// A noisy straight polyline of length 2 (40 s): one LINE along the true
+// direction within 0.5 degree, its ends within 0.5 s of the true ends.
+TEST(FitParametricCurvesTypes, NoisyLineIsALine)
+{
+  const Point_3 a(0.1, -0.2, 0.3), b = a + 2.0 * unit(Vector_3(1, 1, 0.5));
+  const Parametric_network net = fit({noisy(straight_polyline(a, b, s), 1)});
+  ASSERT_EQ(net.size(), 1u);
+  const Parametric_segment& seg = net.segments[0];
+  print_segment("line", seg);
+  EXPECT_EQ(seg.type, Curve_type::LINE);
+  EXPECT_EQ(seg.feature_type, Feature_type::RIDGE);
+  EXPECT_EQ(seg.polyline, 0u);
+  EXPECT_LT(line_angle(seg.target - seg.source, b - a), 0.5);
+  EXPECT_LT(distance(seg.source, a), 0.5 * s);
+  EXPECT_LT(distance(seg.target, b), 0.5 * s);
+  EXPECT_LE(seg.fitting_error, net.tolerance);
+  EXPECT_EQ(seg.source_junction, Parametric_segment::no_junction);
+  EXPECT_EQ(seg.target_junction, Parametric_segment::no_junction);
+  EXPECT_TRUE(net.junctions.empty());
+  EXPECT_DOUBLE_EQ(CGAL::to_double(net.tolerance), 2 * s);
+}
+
+// The same line with three isolated vertices moved 5 s away (far beyond the
+// tolerance): still one LINE, the three rejected as outliers, its direction
+// within 0.5 degree; on a helix, one spline with the three rejected; eight
+// consecutive moved vertices are followed instead.
+TEST(FitParametricCurvesTypes, IsolatedOutliersAreRejected)
+{
+  const Point_3 a(0.1, -0.2, 0.3), b = a + 2.0 * unit(Vector_3(1, 1, 0.5));
+  const Vector_3 off = 5 * s * unit(CGAL::cross_product(b - a, Vector_3(0, 0, 1)));
+  Polyline p = noisy(straight_polyline(a, b, s), 1);
+  for (std::size_t i : {7, 19, 30}) p[i] = p[i] + off;
+  const Parametric_network net = fit({p});
+  ASSERT_EQ(net.size(), 1u);
+  const Parametric_segment& seg = net.segments[0];
+  print_segment("line with outliers", seg);
+  EXPECT_EQ(seg.type, Curve_type::LINE);
+  EXPECT_EQ(seg.number_of_outliers, 3u);
+  EXPECT_LT(line_angle(seg.target - seg.source, b - a), 0.5);
+  EXPECT_LE(seg.fitting_error, net.tolerance);
+
+  // The same on the helix: one spline, the three rejected, still within the tolerance of the helix.
+  const Helix h;
+  Polyline spiky = noisy(h.polyline(), 4);
+  for (std::size_t i : {20, 41, 60}) spiky[i] = spiky[i] + Vector_3(0, 0, 5 * s);
+  const Parametric_network helix = fit({spiky});
+  ASSERT_EQ(helix.size(), 1u);
+  print_segment("helix with outliers", helix.segments[0]);
+  EXPECT_EQ(helix.segments[0].type, Curve_type::CUBIC_BSPLINE);
+  EXPECT_EQ(helix.segments[0].number_of_outliers, 3u);
+  EXPECT_LT(max_distance_of_samples(helix.segments[0], [&](const Point_3& q) { return h.distance_to(q); }),
+            CGAL::to_double(helix.tolerance));
+
+  // Eight consecutive vertices moved are no outliers but a part of the curve:
+  // no single line, and every vertex of the bump within the tolerance of a segment.
+  Polyline bump = noisy(straight_polyline(a, b, s), 1);
+  for (std::size_t i = 16; i < 24; ++i) bump[i] = bump[i] + off;
+  const Parametric_network bumped = fit({bump});
+  EXPECT_FALSE(bumped.size() == 1 && bumped.segments[0].type == Curve_type::LINE);
+  std::vector<Polyline> samples;
+  for (const Parametric_segment& piece : bumped.segments) samples.push_back(piece.sample(0.1 * s));
+  double worst = 0;
+  for (std::size_t i = 16; i < 24; ++i) worst = std::max(worst, distance_to_polylines(bump[i], samples));
+  std::cout << "[ measured ] bump: " << bumped.size() << " segments, bump vertices within " << worst / s
+            << " s of them\n";
+  EXPECT_LE(worst, CGAL::to_double(bumped.tolerance));
+}
+
+// A noisy closed circle of radius 1 (20 s) in a tilted plane: one full
+// circle, center within 0.1 s, radius within 0.1 s, normal within 1 degree.
+TEST(FitParametricCurvesTypes, NoisyClosedCircleIsAFullCircle)
+{
+  const Frame f = tilted_frame();
+  const Point_3 center(0.3, 0.2, -0.1);
+  const double r = 1.0;
+  Polyline p = noisy(arc_polyline(center, r, f, 0, 2 * pi), 2);
+  p.back() = p.front(); // closed
+  const Parametric_network net = fit({p});
+  ASSERT_EQ(net.size(), 1u);
+  const Parametric_segment& seg = net.segments[0];
+  print_segment("circle", seg);
+  std::cout << "[ measured ] circle: center error " << distance(seg.center, center) / s << " s, radius error "
+            << std::abs(seg.radius - r) / s << " s, normal error " << line_angle(seg.normal, f.n) << " deg\n";
+  ASSERT_EQ(seg.type, Curve_type::CIRCULAR_ARC);
+  EXPECT_TRUE(seg.is_closed());
+  EXPECT_TRUE(seg.source == seg.target);
+  EXPECT_DOUBLE_EQ(CGAL::to_double(seg.angle), 2 * pi);
+  EXPECT_LT(distance(seg.center, center), 0.1 * s);
+  EXPECT_LT(std::abs(seg.radius - r), 0.1 * s);
+  EXPECT_LT(line_angle(seg.normal, f.n), 1.0);
+  EXPECT_NEAR(norm(seg.normal), 1.0, 1e-12);
+  EXPECT_LT(std::abs(distance(seg.source, seg.center) - seg.radius), 1e-9);
+  EXPECT_TRUE(net.junctions.empty());
+  EXPECT_EQ(seg.source_junction, Parametric_segment::no_junction);
+  // The length and the samples follow the circle.
+  EXPECT_NEAR(CGAL::to_double(seg.length()), 2 * pi * r, 0.01 * r);
+  const Polyline samples = seg.sample(s);
+  EXPECT_TRUE(samples.front() == seg.source && samples.back() == seg.target);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    EXPECT_LE(distance(samples[i - 1], samples[i]), 1.0001 * s);
+    EXPECT_NEAR(distance(samples[i], seg.center), seg.radius, 1e-9);
+  }
+}
+
+// A noisy open arc of radius 1.5 (30 s) over 120 degrees: one arc, its angle
+// within 1 degree of 120, turning counterclockwise around the true normal
+// (within 1 degree), center and radius within 0.25 s, ends within 0.5 s.
+TEST(FitParametricCurvesTypes, NoisyArcIsAnArc)
+{
+  const Frame f = tilted_frame();
+  const Point_3 center(-0.4, 0.1, 0.2);
+  const double r = 1.5, from = 0.3, to = 0.3 + 2 * pi / 3;
+  const Polyline truth = arc_polyline(center, r, f, from, to);
+  const Parametric_network net = fit({noisy(truth, 3)});
+  ASSERT_EQ(net.size(), 1u);
+  const Parametric_segment& seg = net.segments[0];
+  print_segment("arc", seg);
+  std::cout << "[ measured ] arc: center error " << distance(seg.center, center) / s << " s, radius error "
+            << std::abs(seg.radius - r) / s << " s, angle error " << std::abs(degrees(seg.angle) - 120)
+            << " deg, normal error " << vector_angle(seg.normal, f.n) << " deg\n";
+  ASSERT_EQ(seg.type, Curve_type::CIRCULAR_ARC);
+  EXPECT_FALSE(seg.is_closed());
+  EXPECT_NEAR(degrees(seg.angle), 120.0, 1.0);
+  EXPECT_LT(vector_angle(seg.normal, f.n), 1.0);
+  EXPECT_LT(distance(seg.center, center), 0.25 * s);
+  EXPECT_LT(std::abs(seg.radius - r), 0.25 * s);
+  EXPECT_LT(distance(seg.source, truth.front()), 0.5 * s);
+  EXPECT_LT(distance(seg.target, truth.back()), 0.5 * s);
+  EXPECT_LE(seg.fitting_error, net.tolerance);
+  // The middle of the arc is on the true circle, at its middle.
+  const Point_3 mid = center + r * std::cos(0.5 * (from + to)) * f.e1 + r * std::sin(0.5 * (from + to)) * f.e2;
+  EXPECT_LT(distance(seg.point(0.5), mid), 0.5 * s);
+}
+
+// A noisy helix of 1.25 turns (radius 0.5 = 10 s, rising 1.18): neither a
+// line nor planar, so a clamped cubic B-spline through the end vertices (within
+// 0.5 s of the helix' ends), whose samples are within the tolerance of the true
+// helix; a tolerance of 0.75 s gives more control points and samples within
+// 0.75 s of the helix.
+TEST(FitParametricCurvesTypes, NoisyHelixIsASpline)
+{
+  const Helix h;
+  const Network input = make_network({noisy(h.polyline(), 4)});
+  const Parametric_network net = FC::fit_parametric_curves(input, s);
+  ASSERT_EQ(net.size(), 1u);
+  const Parametric_segment& seg = net.segments[0];
+  print_segment("helix", seg);
+  ASSERT_EQ(seg.type, Curve_type::CUBIC_BSPLINE);
+  const double deviation = max_distance_of_samples(seg, [&](const Point_3& p) { return h.distance_to(p); });
+  EXPECT_LT(deviation, CGAL::to_double(net.tolerance));
+  EXPECT_LE(seg.fitting_error, net.tolerance);
+  EXPECT_TRUE(seg.source == input.polylines[0].front());
+  EXPECT_TRUE(seg.target == input.polylines[0].back());
+  EXPECT_LT(distance(seg.source, h.at(0)), 0.5 * s);
+  EXPECT_LT(distance(seg.target, h.at(h.t1)), 0.5 * s);
+
+  const Parametric_network fine = FC::fit_parametric_curves(input, s, FP::fitting_tolerance(0.75));
+  ASSERT_EQ(fine.size(), 1u);
+  print_segment("helix, tolerance 0.75 s", fine.segments[0]);
+  ASSERT_EQ(fine.segments[0].type, Curve_type::CUBIC_BSPLINE);
+  const double fine_deviation =
+    max_distance_of_samples(fine.segments[0], [&](const Point_3& p) { return h.distance_to(p); });
+  std::cout << "[ measured ] helix: samples within " << deviation / s << " s of the true helix (tolerance 2 s), "
+            << fine_deviation / s << " s (tolerance 0.75 s)\n";
+  EXPECT_GT(fine.segments[0].control_points.size(), seg.control_points.size());
+  EXPECT_LT(fine_deviation, 0.75 * s);
+  EXPECT_LE(fine.segments[0].fitting_error, 0.75 * s);
+
+  // A clamped uniform cubic: knots 0 x4, uniform, 1 x4; the ends are the end control points.
+  const std::size_t m = seg.control_points.size();
+  ASSERT_GE(m, 4u);
+  ASSERT_EQ(seg.knots.size(), m + 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(seg.knots[i], 0.0);
+    EXPECT_EQ(seg.knots[m + i], 1.0);
+  }
+  for (std::size_t i = 4; i < m; ++i) EXPECT_NEAR(seg.knots[i], double(i - 3) / double(m - 3), 1e-15);
+  EXPECT_TRUE(seg.source == seg.control_points.front());
+  EXPECT_TRUE(seg.target == seg.control_points.back());
+  EXPECT_TRUE(seg.point(0) == seg.source && seg.point(1) == seg.target);
+}
+
+// A noisy sine wave y = 0.2 sin(pi x), x in [0, 3] (one period and a half,
+// radius of curvature at least 10 s): a planar curve that is no arc, so a
+// spline, within the tolerance of the true wave.
+TEST(FitParametricCurvesTypes, NoisySineWaveIsASpline)
+{
+  Polyline wave;
+  for (double x = 0; x <= 3.0 + 1e-12; x += 0.5 * s) wave.emplace_back(x, 0.2 * std::sin(pi * x), 0.0);
+  const Parametric_network net = fit({noisy(wave, 5)});
+  ASSERT_EQ(net.size(), 1u);
+  const Parametric_segment& seg = net.segments[0];
+  print_segment("sine", seg);
+  ASSERT_EQ(seg.type, Curve_type::CUBIC_BSPLINE);
+  const double deviation = max_distance_of_samples(seg, [&](const Point_3& p) {
+    double best = infinity;
+    for (int i = 0; i <= 30000; ++i) {
+      const double x = 3.0 * i / 30000.0;
+      best = std::min(best, distance(p, Point_3(x, 0.2 * std::sin(pi * x), 0.0)));
+    }
+    return best;
+  });
+  std::cout << "[ measured ] sine: samples within " << deviation / s << " s of the true wave\n";
+  EXPECT_LT(deviation, CGAL::to_double(net.tolerance));
+  EXPECT_LE(seg.fitting_error, net.tolerance);
+}
+
+// ---------------------------------------------------------------------------
+// Corners and junctions.
+
+// A noisy polyline of two legs of length 1.5 (30 s) meeting at 90 degrees,
+// its corner vertex moved 1 s inside the corner (curves round their corners):
+// two lines that share a junction (bitwise), at the true corner within 0.5 s
+// (the intersection of the lines, not the vertex), each along its leg within
+// 1 degree.
+TEST(FitParametricCurvesCorners, SharpCornerSplitsIntoTwoLines)
+{
+  const Point_3 a(0, 0, 0), corner(1.5, 0, 0), b(1.5, 1.5, 0.0);
+  Polyline p = straight_polyline(a, corner, s);
+  const std::size_t corner_index = p.size() - 1;
+  const Polyline second = straight_polyline(corner, b, s);
+  p.insert(p.end(), second.begin() + 1, second.end());
+  p = noisy(p, 6);
+  p[corner_index] = corner + Vector_3(-0.7071 * s, 0.7071 * s, 0);
+  const Parametric_network net = fit({p});
+  ASSERT_EQ(net.size(), 2u);
+  ASSERT_EQ(net.junctions.size(), 1u);
+  const Parametric_segment &first = net.segments[0], &last = net.segments[1];
+  print_segment("corner, first leg", first);
+  print_segment("corner, second leg", last);
+  std::cout << "[ measured ] corner: junction error " << distance(net.junctions[0], corner) / s << " s\n";
+  EXPECT_EQ(first.type, Curve_type::LINE);
+  EXPECT_EQ(last.type, Curve_type::LINE);
+  EXPECT_EQ(first.target_junction, 0u);
+  EXPECT_EQ(last.source_junction, 0u);
+  EXPECT_EQ(first.source_junction, Parametric_segment::no_junction);
+  EXPECT_EQ(last.target_junction, Parametric_segment::no_junction);
+  EXPECT_TRUE(bitwise_equal(first.target, last.source));
+  EXPECT_TRUE(bitwise_equal(first.target, net.junctions[0]));
+  EXPECT_EQ(net.degree(0), 2u);
+  EXPECT_LT(distance(net.junctions[0], corner), 0.5 * s);
+  EXPECT_LT(line_angle(first.target - first.source, corner - a), 1.0);
+  EXPECT_LT(line_angle(last.target - last.source, b - corner), 1.0);
+  EXPECT_LE(first.fitting_error, net.tolerance);
+  EXPECT_LE(last.fitting_error, net.tolerance);
+}
+
+// Three polylines of three types ending at one identical point (a line, an
+// arc and a helix-like spline), their shared end displaced by 0.6 s from the
+// true meeting point: three segments whose ends there are bitwise identical,
+// one junction of degree 3, moved back to within 0.5 s of the true point.
+TEST(FitParametricCurvesJunctions, SharedEndsStayBitwiseIdentical)
+{
+  const Point_3 meet(0, 0, 0);
+  const Frame f{Vector_3(1, 0, 0), Vector_3(0, 1, 0), Vector_3(0, 0, 1)};
+  // A line towards -x, an arc of radius 1 leaving along +y, a helix-like curve along +z.
+  Polyline line = straight_polyline(meet, Point_3(-1.5, 0, 0), s);
+  Polyline arc = arc_polyline(Point_3(1, 0, 0), 1.0, f, pi, pi + pi / 2);
+  std::reverse(arc.begin(), arc.end());
+  Polyline curve;
+  for (double t = 0; t <= 1.5 + 1e-12; t += s)
+    curve.emplace_back(0.3 * std::sin(2 * t) * std::cos(3 * t), 0.3 * std::sin(2 * t) * std::sin(3 * t) - 0.0, t);
+  // The shared end: the same point object for the three, off the true meeting point.
+  const Point_3 shared(0.35 * s, -0.35 * s, 0.3 * s);
+  line = noisy(line, 7);
+  arc = noisy(arc, 8);
+  curve = noisy(curve, 9);
+  line.front() = shared;
+  arc.back() = shared;
+  curve.front() = shared;
+  Network input = make_network({line, arc, curve});
+  input.types[1] = Feature_type::VALLEY;
+  const Parametric_network net = FC::fit_parametric_curves(input, s);
+  ASSERT_EQ(net.size(), 3u);
+  ASSERT_EQ(net.junctions.size(), 1u);
+  const Parametric_segment &l = net.segments[0], &a = net.segments[1], &c = net.segments[2];
+  print_segment("junction, line", l);
+  print_segment("junction, arc", a);
+  print_segment("junction, spline", c);
+  std::cout << "[ measured ] junction moved from " << distance(shared, meet) / s << " s to "
+            << distance(net.junctions[0], meet) / s << " s of the true meeting point\n";
+  EXPECT_EQ(l.type, Curve_type::LINE);
+  EXPECT_EQ(a.type, Curve_type::CIRCULAR_ARC);
+  EXPECT_EQ(c.type, Curve_type::CUBIC_BSPLINE);
+  EXPECT_EQ(l.source_junction, 0u);
+  EXPECT_EQ(a.target_junction, 0u);
+  EXPECT_EQ(c.source_junction, 0u);
+  EXPECT_EQ(net.degree(0), 3u);
+  EXPECT_TRUE(bitwise_equal(l.source, net.junctions[0]));
+  EXPECT_TRUE(bitwise_equal(a.target, net.junctions[0]));
+  EXPECT_TRUE(bitwise_equal(c.source, net.junctions[0]));
+  EXPECT_TRUE(bitwise_equal(c.control_points.front(), net.junctions[0]));
+  EXPECT_TRUE(a.point(1) == net.junctions[0]);
+  EXPECT_TRUE(c.point(0) == net.junctions[0]);
+  EXPECT_LT(distance(net.junctions[0], meet), 0.5 * s);
+  // After moving their ends the segments still fit their points.
+  for (const Parametric_segment& seg : net.segments) EXPECT_LE(seg.fitting_error, net.tolerance);
+  // The arc still is the true arc: radius 1 around (1, 0, 0), within 0.5 s.
+  EXPECT_NEAR(a.radius, 1.0, 0.5 * s);
+  EXPECT_LT(distance(a.center, Point_3(1, 0, 0)), 0.5 * s);
+  EXPECT_LT(distance(a.point(1), a.center) - a.radius, 1e-9);
+
+  // Sampled back: three polylines sharing the identical end, one junction.
+  const Network sampled = net.sample(s);
+  ASSERT_EQ(sampled.polylines.size(), 3u);
+  ASSERT_EQ(sampled.junctions.size(), 1u);
+  EXPECT_TRUE(sampled.junctions[0] == net.junctions[0]);
+  EXPECT_EQ(ends_at(sampled.polylines, sampled.junctions[0]), 3u);
+  EXPECT_TRUE(junctions_are_consistent(sampled));
+  EXPECT_EQ(l.feature_type, Feature_type::RIDGE);
+  EXPECT_EQ(a.feature_type, Feature_type::VALLEY);
+  EXPECT_EQ(c.feature_type, Feature_type::RIDGE);
+  EXPECT_EQ(sampled.types[0], Feature_type::RIDGE);
+  EXPECT_EQ(sampled.types[1], Feature_type::VALLEY);
+  EXPECT_EQ(sampled.types[2], Feature_type::RIDGE);
+}
+
+// A closed noisy square of side 1.5 (30 s): four lines, four junctions of
+// degree 2 at the corners (within 0.5 s), bitwise shared.
+TEST(FitParametricCurvesCorners, ClosedSquareOpensAtItsFourCorners)
+{
+  const std::vector<Point_3> c = {Point_3(0, 0, 0), Point_3(1.5, 0, 0), Point_3(1.5, 1.5, 0), Point_3(0, 1.5, 0)};
+  Polyline p;
+  for (std::size_t k = 0; k < 4; ++k) {
+    // Start in the middle of the first side, so that the loop's first vertex is no corner.
+    const Polyline side = straight_polyline(c[k], c[(k + 1) % 4], s);
+    p.insert(p.end(), side.begin() + (k == 0 ? 15 : 1), side.end());
+  }
+  const Polyline first_side = straight_polyline(c[0], c[1], s);
+  p.insert(p.end(), first_side.begin() + 1, first_side.begin() + 16);
+  p = noisy(p, 10);
+  p.back() = p.front();
+  const Parametric_network net = fit({p});
+  ASSERT_EQ(net.size(), 4u);
+  ASSERT_EQ(net.junctions.size(), 4u);
+  double worst = 0;
+  for (std::size_t j = 0; j < 4; ++j) {
+    EXPECT_EQ(net.degree(j), 2u);
+    double nearest = infinity;
+    for (const Point_3& corner : c) nearest = std::min(nearest, distance(net.junctions[j], corner));
+    worst = std::max(worst, nearest);
+  }
+  std::cout << "[ measured ] square: worst corner error " << worst / s << " s\n";
+  EXPECT_LT(worst, 0.5 * s);
+  for (const Parametric_segment& seg : net.segments) {
+    EXPECT_EQ(seg.type, Curve_type::LINE);
+    ASSERT_NE(seg.source_junction, Parametric_segment::no_junction);
+    ASSERT_NE(seg.target_junction, Parametric_segment::no_junction);
+    EXPECT_TRUE(bitwise_equal(seg.source, net.junctions[seg.source_junction]));
+    EXPECT_TRUE(bitwise_equal(seg.target, net.junctions[seg.target_junction]));
+  }
+}
+
+// A closed noisy ellipse (semi-axes 1.5 and 0.75) has no corner and is no
+// circle: it opens at its first vertex and at the vertex farthest from it, into
+// two segments that are no lines, meeting at two junctions of degree 2 (bitwise).
+TEST(FitParametricCurvesCorners, ClosedEllipseOpensInTwo)
+{
+  Polyline p;
+  const std::size_t parts = 150;
+  for (std::size_t i = 0; i < parts; ++i) {
+    const double t = 2 * pi * double(i) / double(parts);
+    p.emplace_back(1.5 * std::cos(t), 0.75 * std::sin(t), 0.2);
+  }
+  p = noisy(p, 11);
+  p.push_back(p.front());
+  const Parametric_network net = fit({p});
+  ASSERT_EQ(net.size(), 2u);
+  ASSERT_EQ(net.junctions.size(), 2u);
+  for (std::size_t j = 0; j < 2; ++j) EXPECT_EQ(net.degree(j), 2u);
+  for (const Parametric_segment& seg : net.segments) {
+    print_segment("ellipse half", seg);
+    EXPECT_NE(seg.type, Curve_type::LINE);
+    EXPECT_FALSE(seg.is_closed());
+    EXPECT_LE(seg.fitting_error, net.tolerance);
+  }
+  EXPECT_TRUE(bitwise_equal(net.segments[0].target, net.segments[1].source));
+  EXPECT_TRUE(bitwise_equal(net.segments[1].target, net.segments[0].source));
+  // The openings: near (1.5, 0) and (-1.5, 0), the ends of the major axis.
+  EXPECT_LT(std::min(distance(net.junctions[0], Point_3(1.5, 0, 0.2)), distance(net.junctions[1], Point_3(1.5, 0, 0.2))),
+            0.5 * s);
+  EXPECT_LT(std::min(distance(net.junctions[0], Point_3(-1.5, 0, 0.2)), distance(net.junctions[1], Point_3(-1.5, 0, 0.2))),
+            1.0 * s);
+}
+
+// The cube of detect_feature_curves() (15000 points on [-1, 1]^3, no noise):
+// 12 lines along the axes (within 2 degrees), meeting in 8 junctions of
+// degree 3, each within 2 average spacings of a distinct true corner.
+TEST(FitParametricCurvesCube, TwelveLinesMeetInEightCorners)
+{
+  const std::vector<Point_3> points = sample_cube(15000, 1.0, 0.0, 42);
+  const Network curves = FC::detect_feature_curves<CGAL::Sequential_tag>(points);
+  const double spacing = curves.statistics.average_spacing;
+  const Parametric_network net = FC::fit_parametric_curves(curves, spacing);
+  std::size_t lines = 0;
+  double worst_direction = 0, worst_error = 0;
+  for (const Parametric_segment& seg : net.segments) {
+    lines += seg.type == Curve_type::LINE;
+    const Vector_3 d = seg.target - seg.source;
+    double best = 90;
+    for (const Vector_3& axis : {Vector_3(1, 0, 0), Vector_3(0, 1, 0), Vector_3(0, 0, 1)})
+      best = std::min(best, line_angle(d, axis));
+    worst_direction = std::max(worst_direction, best);
+    worst_error = std::max(worst_error, CGAL::to_double(seg.fitting_error));
+  }
+  const std::vector<Point_3> corners = cube_corners(1.0);
+  std::vector<std::size_t> corner_of;
+  double worst_corner = 0;
+  for (const Point_3& j : net.junctions) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < corners.size(); ++k)
+      if (distance(j, corners[k]) < distance(j, corners[best])) best = k;
+    corner_of.push_back(best);
+    worst_corner = std::max(worst_corner, distance(j, corners[best]));
+  }
+  std::cout << "[ measured ] cube: " << curves.polylines.size() << " polylines -> " << net.size() << " segments ("
+            << lines << " lines), " << net.junctions.size() << " junctions; s = " << spacing
+            << "; worst direction error " << worst_direction << " deg; worst fitting error " << worst_error / spacing
+            << " s; worst junction error " << worst_corner / spacing << " s (polyline junctions: ";
+  for (const Point_3& j : curves.junctions) {
+    double nearest = infinity;
+    for (const Point_3& c : corners) nearest = std::min(nearest, distance(j, c));
+    std::cout << nearest / spacing << ' ';
+  }
+  std::cout << "s)\n";
+  EXPECT_EQ(net.size(), 12u);
+  EXPECT_EQ(lines, 12u);
+  ASSERT_EQ(net.junctions.size(), 8u);
+  for (std::size_t j = 0; j < net.junctions.size(); ++j) EXPECT_EQ(net.degree(j), 3u);
+  std::sort(corner_of.begin(), corner_of.end());
+  EXPECT_TRUE(std::unique(corner_of.begin(), corner_of.end()) == corner_of.end()) << "two junctions at one corner";
+  EXPECT_LT(worst_corner, 2 * spacing);
+  // The meeting points of the fitted lines are nearer to the corners than the
+  // junctions of the polylines were, on average.
+  double mean_before = 0, mean_after = 0;
+  for (const Point_3& j : curves.junctions) {
+    double nearest = infinity;
+    for (const Point_3& c : corners) nearest = std::min(nearest, distance(j, c));
+    mean_before += nearest / double(curves.junctions.size());
+  }
+  for (const Point_3& j : net.junctions) {
+    double nearest = infinity;
+    for (const Point_3& c : corners) nearest = std::min(nearest, distance(j, c));
+    mean_after += nearest / double(net.junctions.size());
+  }
+  std::cout << "[ measured ] cube: mean junction error " << mean_before / spacing << " s (polylines) -> "
+            << mean_after / spacing << " s (fitted)\n";
+  EXPECT_LT(mean_after, mean_before);
+  EXPECT_LT(worst_direction, 2.0);
+  EXPECT_LE(worst_error, CGAL::to_double(net.tolerance));
+  for (const Parametric_segment& seg : net.segments) {
+    EXPECT_EQ(seg.feature_type, Feature_type::RIDGE);
+    ASSERT_NE(seg.source_junction, Parametric_segment::no_junction);
+    ASSERT_NE(seg.target_junction, Parametric_segment::no_junction);
+    EXPECT_TRUE(bitwise_equal(seg.source, net.junctions[seg.source_junction]));
+    EXPECT_TRUE(bitwise_equal(seg.target, net.junctions[seg.target_junction]));
+  }
+  // Sampled back: 12 polylines meeting at the 8 junctions.
+  const Network sampled = net.sample(spacing);
+  EXPECT_EQ(sampled.polylines.size(), 12u);
+  EXPECT_EQ(sampled.junctions.size(), 8u);
+  EXPECT_TRUE(junctions_are_consistent(sampled));
+  EXPECT_EQ(near_miss_ends(sampled.polylines, 2 * spacing), 0u);
+}
+
+// ---------------------------------------------------------------------------
+// The named parameters are read.
+
+// A corner angle above the corner's 90 degrees keeps the polyline whole (and
+// then it is no line); a tolerance of 100 s makes the arc of radius 1.5 a line.
+TEST(FitParametricCurvesParameters, CornerAngleAndToleranceAreUsed)
+{
+  const Point_3 a(0, 0, 0), corner(1.5, 0, 0), b(1.5, 1.5, 0.0);
+  Polyline p = straight_polyline(a, corner, s);
+  const Polyline second = straight_polyline(corner, b, s);
+  p.insert(p.end(), second.begin() + 1, second.end());
+  const Network bent = make_network({noisy(p, 6)});
+  const Parametric_network whole = FC::fit_parametric_curves(bent, s, FP::corner_angle(120.0));
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_NE(whole.segments[0].type, Curve_type::LINE);
+  EXPECT_TRUE(whole.junctions.empty());
+  EXPECT_EQ(FC::fit_parametric_curves(bent, s, FP::corner_angle(std::optional<double>())).size(), 2u);
+
+  const Frame f = tilted_frame();
+  const Network arc = make_network({noisy(arc_polyline(Point_3(0, 0, 0), 1.5, f, 0, 2 * pi / 3), 3)});
+  EXPECT_EQ(FC::fit_parametric_curves(arc, s).segments[0].type, Curve_type::CIRCULAR_ARC);
+  const Parametric_network coarse = FC::fit_parametric_curves(arc, s, FP::fitting_tolerance(100.0));
+  EXPECT_EQ(coarse.segments[0].type, Curve_type::LINE);
+  EXPECT_DOUBLE_EQ(CGAL::to_double(coarse.tolerance), 100 * s);
+
+  // Four control points at most: the helix gets exactly four and exceeds the tolerance.
+  const Network helix = make_network({noisy(Helix().polyline(), 4)});
+  const Parametric_network capped = FC::fit_parametric_curves(helix, s, FP::maximum_control_points(4));
+  ASSERT_EQ(capped.size(), 1u);
+  EXPECT_EQ(capped.segments[0].type, Curve_type::CUBIC_BSPLINE);
+  EXPECT_EQ(capped.segments[0].control_points.size(), 4u);
+  EXPECT_GT(capped.segments[0].fitting_error, capped.tolerance);
+}
+
+// ---------------------------------------------------------------------------
+// Bad input.
+
+TEST(FitParametricCurvesInput, BadInputIsRefused)
+{
+  const Network good = make_network({straight_polyline(Point_3(0, 0, 0), Point_3(1, 0, 0), s)});
+  EXPECT_NO_THROW(FC::fit_parametric_curves(good, s));
+  for (double spacing : {0.0, -s, not_a_number, infinity})
+    EXPECT_THROW(FC::fit_parametric_curves(good, spacing), FC::Invalid_input_error) << spacing;
+  for (double t : {0.0, -1.0, not_a_number, infinity})
+    EXPECT_THROW(FC::fit_parametric_curves(good, s, FP::fitting_tolerance(t)), FC::Invalid_input_error) << t;
+  for (double angle : {0.0, -10.0, 180.0, 200.0, not_a_number})
+    EXPECT_THROW(FC::fit_parametric_curves(good, s, FP::corner_angle(angle)), FC::Invalid_input_error) << angle;
+  EXPECT_THROW(FC::fit_parametric_curves(good, s, FP::maximum_control_points(3)), FC::Invalid_input_error);
+
+  Network mismatch = good;
+  mismatch.types.push_back(Feature_type::VALLEY);
+  EXPECT_THROW(FC::fit_parametric_curves(mismatch, s), FC::Invalid_input_error);
+
+  EXPECT_THROW(FC::fit_parametric_curves(make_network({Polyline{Point_3(0, 0, 0)}}), s), FC::Invalid_input_error);
+  EXPECT_THROW(FC::fit_parametric_curves(make_network({Polyline{}}), s), FC::Invalid_input_error);
+  EXPECT_THROW(FC::fit_parametric_curves(make_network({Polyline(5, Point_3(1, 2, 3))}), s), FC::Invalid_input_error);
+  Polyline nan_vertex = good.polylines[0];
+  nan_vertex[3] = Point_3(not_a_number, 0, 0);
+  EXPECT_THROW(FC::fit_parametric_curves(make_network({nan_vertex}), s), FC::Invalid_input_error);
+
+  const Parametric_network net = FC::fit_parametric_curves(good, s);
+  for (double spacing : {0.0, -1.0, not_a_number, infinity}) {
+    EXPECT_THROW(net.segments[0].sample(spacing), FC::Invalid_input_error);
+    EXPECT_THROW(net.sample(spacing), FC::Invalid_input_error);
+  }
+  // An empty network is no error: no segments.
+  EXPECT_TRUE(FC::fit_parametric_curves(Network(), s).empty());
+}
