@@ -21,3 +21,18 @@ if(FEATURE_CURVES_BUILD_TESTS)
            COMMAND evaluate_accuracy --quick --min-f1 0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
   set_tests_properties(evaluate_accuracy_quick PROPERTIES TIMEOUT 300)
 endif()
+
+# benchmark_speed: the speed of the pipeline per phase, both policies,
+# sequential and parallel, peak memory, and the peers (CGAL's VCM, a plain
+# k-neighbour + Monge_via_jet_fitting loop) on the same clouds (Google
+# Benchmark, Debian's libbenchmark-dev).  Not a test: scripts/run_benchmarks.sh
+# builds and runs it.  -g (no change to the code generated) lets callgrind
+# attribute instructions to source lines.
+if(FEATURE_CURVES_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(benchmark_speed benchmark_speed.cpp)
+  target_include_directories(benchmark_speed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(benchmark_speed PRIVATE Feature_curves::Feature_curves benchmark::benchmark)
+  target_compile_options(benchmark_speed PRIVATE -g)
+  target_compile_definitions(benchmark_speed PRIVATE FEATURE_CURVES_MODELS_DIR="${FEATURE_CURVES_MODELS_DIR}")
+endif()
