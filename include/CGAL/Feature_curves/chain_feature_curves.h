@@ -440,7 +440,7 @@ private:
 
     // A free end that points at the inside of a curve of its type.
     for (const End& e : free_ends()) {
-      // A stub shorter than the gap it would bridge is no evidence of a branch.
+      // A piece shorter than the gap it would bridge is no evidence of a branch.
       if (end_count[key(e.point)] != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
         continue;
       Split found{0, 0, 0, e.point, e.point};
