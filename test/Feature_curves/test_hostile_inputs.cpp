@@ -47,19 +47,16 @@
 // | H14 | nonsense parameters: negative, zero, NaN, inf,    | Invalid_input_error for each value out of its documented range; values at  |
 // |     | out of range, for every parameter                 | the ends of the ranges (0 and 1 for sigma, inf thresholds...) are sane     |
 //
-// Observed with the library of this commit (Release, 2 cores; times are indicative):
-// H1-H2, H4, H6, H9-H11, H13, H13b pass.  H3 and H5 fail: with 6 distinct
-// points, or number_of_neighbors(6), the estimated noise is inf or NaN
-// (estimate_noise divides by k - 6).  H7 fails: the jet fit's PCA sums squares
-// of absolute coordinates, which at 1e7 lose the spread of a neighbourhood
-// (candidates 794 instead of 1513, 2 spurious valleys, 7 junctions instead of
-// 8, vertices 17 s off).  H14 (ends of ranges) fails through the same NaN
-// noise.  H8 is bitwise exact.  H8b is refused, with misleading messages
-// ("no spacing (all coincide)" at 2^-600, "ridge_threshold must be positive" at
-// 2^600).  H12 finds the dense quarters (coverage 1, 0.85, 1, 1) but only
-// 0.21 to 0.59 of the whole x edges: omega is global.  H13: radius 1000 on
-// 3000 points 0.2 s (1.4e6 pairs visited in phase 2); k = n = 2000 3 s, all in
-// phase 1.
+// Observed (Release, 2 cores; times are indicative): every case passes.  H3,
+// H5 and H14 once failed through a NaN noise estimate (k - 6 = 0 in its
+// divisor) and H7 through the jet fit's PCA on absolute coordinates, which at
+// 1e7 lost the spread of a neighbourhood (794 candidates instead of 1513, 2
+// spurious valleys); both fixed in the library.  H8 is bitwise exact.  H8b is
+// refused, with messages that name the symptom ("no spacing (all coincide)"
+// at 2^-600, "ridge_threshold must be positive" at 2^600).  H12 finds the
+// dense quarters (coverage 1, 0.85, 1, 1) but only 0.21 to 0.59 of the whole
+// x edges: omega follows the global spacing.  H13: radius 1000 on 3000 points
+// 0.2 s (1.4e6 pairs visited in phase 2); k = n = 2000 3 s, all in phase 1.
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
 
