@@ -14,8 +14,9 @@ target_compile_definitions(evaluate_accuracy PRIVATE
   FEATURE_CURVES_SHARED_DATA_DIR="${FEATURE_CURVES_SHARED_DATA_DIR}")
 
 # A quick regression run under CTest (cube and T-sphere, 20k points, 2 noise
-# levels; under a minute): fails if the default method's F1 at 2 s drops
-# below the bound on any of them.
+# levels; under a minute): fails if the default method's F1 at 2 s, or that
+# of its curves fitted with fit_parametric_curves() and sampled back (the
+# "parametric" row), drops below the bound on any of them.
 if(FEATURE_CURVES_BUILD_TESTS)
   add_test(NAME evaluate_accuracy_quick
            COMMAND evaluate_accuracy --quick --min-f1 0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)

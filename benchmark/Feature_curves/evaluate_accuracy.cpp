@@ -1,11 +1,13 @@
 // evaluate_accuracy: how well detect_feature_curves() finds the feature curves
 // of synthetic shapes with exact ground truth, and of the labelled ABC clouds,
-// compared with CGAL's Voronoi covariance measure (VCM).
+// compared with CGAL's Voronoi covariance measure (VCM); and how well
+// fit_parametric_curves() keeps them (the "parametric" row: the default
+// method's curves fitted with lines, arcs and B-splines, sampled back).
 //
 //   evaluate_accuracy [--quick] [--shapes a,b,...] [--noise 0,0.1,0.3,0.6]
 //                     [--methods m,...] [--points N] [--out DIR] [--data DIR]
 //                     [--models DIR] [--no-abc] [--no-normals] [--write-curves]
-//                     [--min-f1 F] [--tune-vcm [--vcm-offsets ...]]
+//                     [--min-f1 F] [--no-parametric] [--tune-vcm [--vcm-offsets ...]]
 //
 // For each shape and noise level it runs every method, scores it with
 // evaluation/metrics.h (lengths in units of s, the average spacing of the clean
@@ -16,6 +18,7 @@
 
 #include <CGAL/Feature_curves/IO/write_polylines.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
+#include <CGAL/Feature_curves/fit_parametric_curves.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
 #include <CGAL/compute_average_spacing.h>
@@ -53,6 +56,7 @@ using namespace feature_curves_evaluation;
 namespace {
 
 typedef FC::Feature_curve_network<Kernel> Network;
+typedef FC::Parametric_curve_network<Kernel> Parametric_network;
 typedef std::pair<Point_3, Vector_3> Point_with_normal;
 
 // ---------------------------------------------------------------------------
@@ -95,6 +99,8 @@ const double fragment_tolerance = 4.0;  // in s: votes of the fragmentation
 const double border_margin = 10.0;      // in s: left out around the border of an open patch
 const double end_coincidence = 1e-9;    // in s: an end on another polyline
 
+const double type_tolerance_factor = 1e-4; // of the shape's diagonal: the vertices of a true line or arc
+
 struct Method
 {
   std::string key;   // command line, CSV
@@ -102,9 +108,15 @@ struct Method
   bool curves;       // polylines (else flagged points)
 };
 
+// "parametric" is not a detector: it is the curves of "ellipsoid" fitted by
+// fit_parametric_curves() (default parameters, the library's average spacing)
+// and sampled back at that spacing.  It comes with "ellipsoid" (right after
+// it) unless --no-parametric; asked for alone, it runs the ellipsoid's
+// detection without reporting it.
 const std::vector<Method>& all_methods()
 {
   static const std::vector<Method> m{{"ellipsoid", "ellipsoid", true},
+                                     {"parametric", "parametric (ellipsoid fitted)", true},
                                      {"ellipsoid_no_t", "ellipsoid, no T-joining", true},
                                      {"sphere", "growing sphere", true},
                                      {"sphere_no_t", "growing sphere, no T-joining", true},
@@ -138,6 +150,7 @@ struct Options
   bool normals = true;
   bool write_curves = false;
   bool tune_vcm = false;
+  bool parametric = true;
   std::vector<std::string> shapes;
   std::vector<double> noise_percent{0, 0.1, 0.3, 0.6};
   bool noise_given = false;
@@ -212,6 +225,10 @@ struct Run_output
   std::vector<Point_3> flagged;
   FC::Detection_statistics statistics;
   double seconds = 0;
+  // "parametric": the fitted segments (the polylines above are their samples), the time of the fit alone.
+  std::shared_ptr<const Parametric_network> parametric;
+  double fit_seconds = 0;
+  std::size_t polyline_numbers = 0; // of the polylines that were fitted (see numbers_of)
 };
 
 template <class Range, class BaseNP>
@@ -277,6 +294,90 @@ Run_output run_method(const Method& method, const std::vector<Point_3>& points, 
   return out;
 }
 
+// The numbers that store a segment, as --parametric's JSON has them without
+// its redundancies: a line its two ends (6); an arc its ends, center, normal,
+// radius and angle (14); a full circle a point on it, its center, normal and
+// radius (11: the target is the source, the angle 2 pi); a B-spline its
+// control points (3 each: the ends are the first and the last, the clamped
+// uniform knots follow from their count).
+std::size_t numbers_of(const FC::Parametric_segment<Kernel>& segment)
+{
+  switch (segment.type) {
+  case FC::Parametric_curve_type::LINE: return 6;
+  case FC::Parametric_curve_type::CIRCULAR_ARC: return segment.is_closed() ? 11 : 14;
+  default: return 3 * segment.control_points.size();
+  }
+}
+
+std::size_t numbers_of(const std::vector<Polyline>& polylines) // 3 per vertex, as -o writes them
+{
+  std::size_t n = 0;
+  for (const Polyline& p : polylines) n += 3 * p.size();
+  return n;
+}
+
+struct Warnings
+{
+  std::vector<std::string> lines;
+  void add(const std::string& s)
+  {
+    lines.push_back(s);
+    std::cerr << "warning: " << s << "\n";
+  }
+};
+
+// "parametric": the curves of `detected` fitted with fit_parametric_curves()
+// at the library's average spacing, and sampled back at that spacing.  The
+// time is that of the detection plus the fit.
+Run_output fit_method(const Run_output& detected)
+{
+  Network n;
+  n.polylines = detected.polylines;
+  n.types = detected.types;
+  n.junctions = detected.library_junctions;
+  n.statistics = detected.statistics;
+  const double spacing = detected.statistics.average_spacing;
+  const auto start = std::chrono::steady_clock::now();
+  auto fitted = std::make_shared<const Parametric_network>(FC::fit_parametric_curves(n, spacing));
+  Run_output out;
+  out.fit_seconds = seconds_since(start);
+  const Network sampled = fitted->sample(spacing);
+  out.polylines = sampled.polylines;
+  out.types = sampled.types;
+  out.library_junctions = sampled.junctions;
+  out.statistics = detected.statistics;
+  out.seconds = detected.seconds + out.fit_seconds;
+  out.parametric = std::move(fitted);
+  out.polyline_numbers = numbers_of(detected.polylines);
+  return out;
+}
+
+// Runs `methods` on one cloud, in order; "parametric" fits the curves of
+// "ellipsoid", which runs for it when it is not among them.  A method that
+// throws is left out, with a warning.
+std::vector<std::pair<Method, Run_output>> run_methods(const std::vector<Method>& methods,
+                                                       const std::vector<Point_3>& points,
+                                                       const std::vector<Vector_3>& normals, double s,
+                                                       const std::string& where, Warnings& warnings)
+{
+  std::vector<std::pair<Method, Run_output>> runs;
+  std::shared_ptr<Run_output> ellipsoid;
+  for (const Method& m : methods) {
+    try {
+      if (m.key == "parametric") {
+        if (!ellipsoid) ellipsoid = std::make_shared<Run_output>(run_method(all_methods()[0], points, normals, s));
+        runs.emplace_back(m, fit_method(*ellipsoid));
+      } else {
+        runs.emplace_back(m, run_method(m, points, normals, s));
+        if (m.key == "ellipsoid") ellipsoid = std::make_shared<Run_output>(runs.back().second);
+      }
+    } catch (const std::exception& e) {
+      warnings.add(where + " " + m.label + ": threw " + e.what());
+    }
+  }
+  return runs;
+}
+
 // ---------------------------------------------------------------------------
 // Scoring.
 
@@ -298,16 +399,17 @@ struct Row
   std::size_t flagged = 0;
   FC::Detection_statistics statistics;
   double seconds = 0;
-};
-
-struct Warnings
-{
-  std::vector<std::string> lines;
-  void add(const std::string& s)
-  {
-    lines.push_back(s);
-    std::cerr << "warning: " << s << "\n";
-  }
+  // "ellipsoid" and "parametric" (on the synthetic shapes: distances; "parametric": typing).
+  bool has_distances = false;
+  Distance_scores distances; // in the unit box
+  bool has_typing = false;
+  Typing_scores typing;
+  std::size_t numbers = 0;          // that store the curves of the row (0: not counted)
+  std::size_t polyline_numbers = 0; // that store the polylines they came from (the ellipsoid's)
+  bool is_parametric = false;
+  std::size_t segments = 0, lines = 0, arcs = 0, circles = 0, bsplines = 0, parametric_junctions = 0;
+  double fit_seconds = 0;
+  double compactness() const { return numbers ? double(polyline_numbers) / double(numbers) : not_a_number; }
 };
 
 // Checks of the library's output that the scores would hide.
@@ -431,8 +533,9 @@ std::string prf(const Curve_scores& c, std::size_t k)
 void synthetic_table(std::ostream& os, const std::vector<Row>& rows)
 {
   os << "| shape | noise | method | P/R/F1 @1s | P/R/F1 @2s | P/R/F1 @4s | Err | junct. P/R | "
-        "fragments/curve | curves found | mean dist (s) | type ok | time (s) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "fragments/curve | curves found | mean dist (s) | type ok | Chamfer | Hausdorff | typed | numbers | "
+        "time (s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : rows) {
     os << "| " << r.set << " | " << noise_label(r.noise_percent) << " | " << r.method_label << " | "
        << prf(r.curve, 0) << " | " << prf(r.curve, 1) << " | " << prf(r.curve, 2) << " | " << general(r.curve.err)
@@ -443,8 +546,50 @@ void synthetic_table(std::ostream& os, const std::vector<Row>& rows)
          << " | " << fixed(r.fragmentation.share_found()) << " | ";
     else
       os << "- | - | - | ";
-    os << fixed(r.curve.mean_distance) << " | " << fixed(r.curve.type_agreement) << " | " << fixed(r.seconds, 1)
-       << " |\n";
+    os << fixed(r.curve.mean_distance) << " | " << fixed(r.curve.type_agreement) << " | ";
+    if (r.has_distances) os << general(r.distances.chamfer) << " | " << general(r.distances.hausdorff) << " | ";
+    else os << "- | - | ";
+    if (r.has_typing) os << fixed(r.typing.share()) << " (" << r.typing.correct << "/" << r.typing.counted << ") | ";
+    else os << "- | ";
+    if (!r.numbers) os << "- | ";
+    else if (r.is_parametric) os << r.numbers << " (x" << fixed(r.compactness(), 1) << ") | ";
+    else os << r.numbers << " | ";
+    os << fixed(r.seconds, 1) << " |\n";
+  }
+}
+
+// The parametric rows beside the rows of the polylines they were fitted to.
+void parametric_table(std::ostream& os, const std::vector<Row>& rows)
+{
+  os << "| shape | noise | F1 @2s polylines / parametric | Chamfer | Hausdorff | segments L/A/C/B | junctions | "
+        "typed: all, on lines, on arcs, lenient | numbers: polylines / parametric (x fewer) | fit (s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows) {
+    if (!r.is_parametric) continue;
+    const Row* source = nullptr;
+    for (const Row& e : rows)
+      if (e.method == "ellipsoid" && e.set == r.set && e.model == r.model && e.noise_percent == r.noise_percent)
+        source = &e;
+    auto pair = [&](double a, double b, bool use_general) {
+      return (source ? (use_general ? general(a) : fixed(a)) : std::string("-")) + " / " +
+             (use_general ? general(b) : fixed(b));
+    };
+    os << "| " << r.set << " | " << noise_label(r.noise_percent) << " | "
+       << pair(source ? source->curve.f1[1] : not_a_number, r.curve.f1[1], false) << " | ";
+    if (r.has_distances)
+      os << pair(source ? source->distances.chamfer : not_a_number, r.distances.chamfer, true) << " | "
+         << pair(source ? source->distances.hausdorff : not_a_number, r.distances.hausdorff, true) << " | ";
+    else
+      os << "- | - | ";
+    os << r.lines << "/" << r.arcs << "/" << r.circles << "/" << r.bsplines << " | " << r.parametric_junctions << " | ";
+    if (r.has_typing)
+      os << fixed(r.typing.share()) << " (" << r.typing.correct << "/" << r.typing.counted << "), "
+         << r.typing.right[0] << "/" << r.typing.assigned[0] << ", " << r.typing.right[1] << "/"
+         << r.typing.assigned[1] << ", " << fixed(r.typing.lenient_share()) << " | ";
+    else
+      os << "- | ";
+    os << r.polyline_numbers << " / " << r.numbers << " (x" << fixed(r.compactness(), 1) << ") | "
+       << fixed(r.fit_seconds, 2) << " |\n";
   }
 }
 
@@ -456,7 +601,11 @@ void write_csv_header(std::ostream& os)
   os << ",err,mean_distance_s,type_agreement,detected_samples,excluded_samples,truth_samples,junctions_truth,junctions_detected,"
         "junctions_matched,junction_precision,junction_recall,truth_curves,found_curves,assigned_polylines,"
         "unassigned_polylines,fragments_per_curve,share_found,polylines,flagged_points,candidates,feature_points,"
-        "grown_polylines,gaps_bridged,t_junctions,short_curves_removed,library_spacing,omega,seconds\n";
+        "grown_polylines,gaps_bridged,t_junctions,short_curves_removed,library_spacing,omega,seconds,"
+        "chamfer,hausdorff,detected_to_truth,truth_to_detected,typed_counted,typed_correct,typed_share,"
+        "typed_on_lines,typed_lines_correct,typed_on_arcs,typed_arcs_correct,typed_share_lenient,numbers,"
+        "polyline_numbers,compactness,"
+        "segments,lines,arcs,circles,bsplines,parametric_junctions,fit_seconds\n";
 }
 
 void write_csv_row(std::ostream& os, const Row& r)
@@ -481,7 +630,26 @@ void write_csv_row(std::ostream& os, const Row& r)
   os << "," << r.polylines << "," << r.flagged << "," << st.candidates << "," << st.feature_points << ","
      << st.grown_polylines << "," << st.gaps_bridged << "," << st.t_junctions << "," << st.short_curves_removed
      << "," << csv_number(st.average_spacing) << "," << csv_number(st.neighbor_radius) << ","
-     << csv_number(r.seconds) << "\n";
+     << csv_number(r.seconds);
+  if (r.has_distances)
+    os << "," << csv_number(r.distances.chamfer) << "," << csv_number(r.distances.hausdorff) << ","
+       << csv_number(r.distances.detected_to_truth) << "," << csv_number(r.distances.truth_to_detected);
+  else
+    os << ",,,,";
+  if (r.has_typing)
+    os << "," << r.typing.counted << "," << r.typing.correct << "," << csv_number(r.typing.share()) << ","
+       << r.typing.assigned[0] << "," << r.typing.right[0] << "," << r.typing.assigned[1] << "," << r.typing.right[1]
+       << "," << csv_number(r.typing.lenient_share());
+  else
+    os << ",,,,,,,,";
+  if (r.numbers) os << "," << r.numbers << "," << r.polyline_numbers << "," << csv_number(r.compactness());
+  else os << ",,,";
+  if (r.is_parametric)
+    os << "," << r.segments << "," << r.lines << "," << r.arcs << "," << r.circles << "," << r.bsplines << ","
+       << r.parametric_junctions << "," << csv_number(r.fit_seconds);
+  else
+    os << ",,,,,,,";
+  os << "\n";
 }
 
 // ---------------------------------------------------------------------------
@@ -536,7 +704,9 @@ void usage(std::ostream& os)
         "                     (none: only the ABC clouds)\n"
         "  --noise 0,0.1,...  noise levels, in percent of the bounding-box diagonal\n"
         "                     (standard deviation of each coordinate)\n"
-        "  --methods m,...    among ellipsoid, ellipsoid_no_t, sphere, sphere_no_t, vcm\n"
+        "  --methods m,...    among ellipsoid, parametric, ellipsoid_no_t, sphere, sphere_no_t, vcm\n"
+        "                     (parametric: the ellipsoid's curves fitted with fit_parametric_curves()\n"
+        "                     and sampled back; it comes with ellipsoid unless --no-parametric)\n"
         "  --points N         number of points of every shape (default: the shape's own)\n"
         "  --out DIR          where accuracy.md and the CSV files go (default accuracy_results)\n"
         "  --data DIR         the shared data folder holding abc_labeled/ (default "
@@ -548,7 +718,9 @@ void usage(std::ostream& os)
         "  --no-abc           skip the labelled ABC clouds\n"
         "  --no-normals       do not give the exact normals to the detector (it then orients its own)\n"
         "  --write-curves     also write the detected and true curves (.polylines.txt) into DIR/curves\n"
-        "  --min-f1 F         exit with status 1 if a run of the default method has F1 at 2 s below F\n"
+        "  --min-f1 F         exit with status 1 if a run of the default method (or of parametric)\n"
+        "                     has F1 at 2 s below F\n"
+        "  --no-parametric    do not add the parametric row to ellipsoid\n"
         "  --tune-vcm         grid-search the VCM parameters instead of evaluating (on the selected\n"
         "                     shapes, by default at noise 0 and 0.3%), over\n"
         "  --vcm-offsets a,b  offset radii, in s (default 4,6,8,12)\n"
@@ -588,6 +760,7 @@ bool parse(int argc, char** argv, Options& o)
     else if (a == "--no-normals") o.normals = false;
     else if (a == "--write-curves") o.write_curves = true;
     else if (a == "--min-f1") o.min_f1 = std::stod(value());
+    else if (a == "--no-parametric") o.parametric = false;
     else if (a == "--tune-vcm") o.tune_vcm = true;
     else if (a == "--vcm-offsets") o.vcm_offsets = numbers(value());
     else if (a == "--vcm-convolutions") o.vcm_convolutions = numbers(value());
@@ -622,16 +795,23 @@ std::vector<Shape_spec> selected_shapes(const Options& o)
 
 std::vector<Method> selected_methods(const Options& o)
 {
-  if (o.methods.empty()) return all_methods();
+  std::vector<std::string> keys = o.methods;
+  if (keys.empty())
+    for (const Method& m : all_methods()) keys.push_back(m.key);
   std::vector<Method> out;
-  for (const std::string& key : o.methods) {
+  for (const std::string& key : keys) {
     bool found = false;
     for (const Method& m : all_methods())
-      if (m.key == key) {
-        out.push_back(m);
+      if (m.key == key && (key != "parametric" || o.parametric)) {
+        bool again = false;
+        for (const Method& done : out) again = again || done.key == key;
+        if (!again) out.push_back(m);
         found = true;
+        // The parametric row comes with the ellipsoid's, right after it.
+        if (key == "ellipsoid" && o.parametric && std::find(keys.begin(), keys.end(), "parametric") == keys.end())
+          out.push_back(all_methods()[1]);
       }
-    if (!found) throw std::invalid_argument("unknown method " + key);
+    if (!found && !(key == "parametric" && !o.parametric)) throw std::invalid_argument("unknown method " + key);
   }
   return out;
 }
@@ -657,6 +837,8 @@ struct Prepared_shape
   double s;
   std::shared_ptr<const Sample_set> truth;
   Scoring_region region;
+  double unit_scale;                   // into the unit box (Chamfer, Hausdorff)
+  std::vector<Primitive_piece> pieces; // the lines and arcs of the truth
 };
 
 bool prepare(const Shape_spec& spec, const Options& o, Prepared_shape& p, std::ostream& log)
@@ -671,7 +853,54 @@ bool prepare(const Shape_spec& spec, const Options& o, Prepared_shape& p, std::o
   p.s = clean_spacing(p.clean.points);
   p.truth = std::make_shared<const Sample_set>(sample_polylines(p.clean.truth.curves, p.clean.truth.types, p.s / 4));
   p.region = region_of(p.clean, p.truth, p.s);
+  p.unit_scale = unit_box_scale(p.clean.points);
+  const double tolerance = type_tolerance_factor * bounding_box_diagonal(p.clean.points);
+  p.pieces.clear();
+  for (const Polyline& curve : p.clean.truth.curves)
+    for (Primitive_piece& piece : split_into_primitives(curve, tolerance)) p.pieces.push_back(std::move(piece));
   return true;
+}
+
+// The numbers of "ellipsoid" and "parametric", and for parametric its segments.
+void count_numbers(Row& row, const Run_output& out)
+{
+  row.numbers = row.polyline_numbers = numbers_of(out.polylines);
+  if (!out.parametric) return;
+  const Parametric_network& net = *out.parametric;
+  row.is_parametric = true;
+  row.numbers = 0;
+  for (const auto& segment : net.segments) {
+    row.numbers += numbers_of(segment);
+    row.lines += segment.type == FC::Parametric_curve_type::LINE;
+    row.arcs += segment.type == FC::Parametric_curve_type::CIRCULAR_ARC && !segment.is_closed();
+    row.circles += segment.is_closed();
+    row.bsplines += segment.type == FC::Parametric_curve_type::CUBIC_BSPLINE;
+  }
+  row.polyline_numbers = out.polyline_numbers;
+  row.segments = net.size();
+  row.parametric_junctions = net.junctions.size();
+  row.fit_seconds = out.fit_seconds;
+}
+
+// Chamfer and Hausdorff distances in the unit box for "ellipsoid" and
+// "parametric", and for parametric the kinds of its segments.
+void score_against_truth(Row& row, const Run_output& out, const Prepared_shape& p)
+{
+  const Sample_set detected = sample_polylines(out.polylines, out.types, p.s / 4);
+  row.has_distances = true;
+  row.distances = score_distances(detected, *p.truth, p.unit_scale, p.region);
+  if (!out.parametric) return;
+  std::vector<Polyline> samples;
+  std::vector<Primitive_kind> kinds;
+  for (const auto& segment : out.parametric->segments) {
+    samples.push_back(segment.sample(p.s / 4));
+    kinds.push_back(segment.type == FC::Parametric_curve_type::LINE           ? Primitive_kind::LINE
+                    : segment.type == FC::Parametric_curve_type::CIRCULAR_ARC ? Primitive_kind::ARC
+                                                                              : Primitive_kind::SPLINE);
+  }
+  row.typing = score_segment_types(samples, kinds, p.pieces, p.s, fragment_tolerance, p.region,
+                                   double(out.parametric->tolerance));
+  row.has_typing = true;
 }
 
 // --tune-vcm: the grid of the VCM parameters.
@@ -762,16 +991,22 @@ int main(int argc, char** argv)
     }
     for (double noise : o.noise_percent) {
       const Shape noisy = with_noise(p.clean, noise / 100, noise_seed(spec.seed));
-      for (const Method& m : methods) {
+      if (o.write_curves) { // the cloud too, so that the tool can draw it with the curves
+        std::ofstream xyz((fs::path(o.out) / "curves" / file_stem(spec.name, noise, "points")).string() + ".xyz");
+        xyz.precision(17);
+        for (const Point_3& q : noisy.points) xyz << q.x() << " " << q.y() << " " << q.z() << "\n";
+      }
+      const auto runs = run_methods(methods, noisy.points, o.normals ? noisy.normals : std::vector<Vector_3>(), p.s,
+                                    spec.name + " " + noise_label(noise), warnings);
+      for (const auto& run : runs) {
+        const Method& m = run.first;
+        const Run_output& out = run.second;
         const std::string where = spec.name + " " + noise_label(noise) + " " + m.label;
-        Run_output out;
-        try {
-          out = run_method(m, noisy.points, o.normals ? noisy.normals : std::vector<Vector_3>(), p.s);
-        } catch (const std::exception& e) {
-          warnings.add(where + ": threw " + e.what());
-          continue;
-        }
         Row row = score_run(out, *p.truth, p.clean.truth.junctions, true, p.s, p.region, where, warnings);
+        if (m.key == "ellipsoid" || m.key == "parametric") {
+          count_numbers(row, out);
+          score_against_truth(row, out, p);
+        }
         row.set = spec.name;
         row.noise_percent = noise;
         row.method = m.key;
@@ -817,16 +1052,14 @@ int main(int argc, char** argv)
           const Sample_set truth = sample_points(cloud.edge_points);
           std::cerr << "ABC " << set << "/" << file.stem().string() << ": " << cloud.points.size() << " points, "
                     << cloud.edge_points.size() << " labelled\n";
-          for (const Method& m : methods) {
+          const auto runs = run_methods(methods, cloud.points, o.normals ? cloud.normals : std::vector<Vector_3>(), s,
+                                        "ABC " + set + "/" + file.stem().string(), warnings);
+          for (const auto& run : runs) {
+            const Method& m = run.first;
+            const Run_output& out = run.second;
             const std::string where = "ABC " + set + "/" + file.stem().string() + " " + m.label;
-            Run_output out;
-            try {
-              out = run_method(m, cloud.points, o.normals ? cloud.normals : std::vector<Vector_3>(), s);
-            } catch (const std::exception& e) {
-              warnings.add(where + ": threw " + e.what());
-              continue;
-            }
             Row row = score_run(out, truth, {}, false, s, Scoring_region(), where, warnings);
+            if (m.key == "ellipsoid" || m.key == "parametric") count_numbers(row, out);
             row.set = "abc_" + set;
             row.model = file.stem().string();
             row.method = m.key;
@@ -855,7 +1088,20 @@ int main(int argc, char** argv)
      << " s.  Fragments/curve: detected polylines per found true curve; curves found: share of the true curves "
         "to which a polyline is assigned.  Mean dist: from detected samples to the truth, in s.  Type ok: share of "
         "detected samples within 2 s of the truth with the type (ridge/valley) of the nearest true curve.  Time: "
-        "wall time of the method alone.\n\n"
+        "wall time of the method alone (parametric: the detection plus the fit).\n\n"
+     << "Parametric: the ellipsoid's curves fitted by fit_parametric_curves() (default tolerance 2 average "
+        "spacings, corner angle 45 degrees, the library's own spacing) and sampled back at that spacing; its "
+        "samples are scored as every method's.  For ellipsoid and parametric only: Chamfer = (mean over the "
+        "detected samples of the distance to the nearest true sample + mean over the true samples of the distance "
+        "to the nearest detected sample) / 2, and Hausdorff = the largest of those distances, the samples s/4 apart "
+        "at most, the shape scaled uniformly into the unit cube (its bounding box's largest side 1), over the "
+        "scored samples (as the learning papers report them; some sum the two means instead: twice ours).  "
+        "Typed: the share of the fitted segments of the kind (line, arc) of the true piece that most of their "
+        "samples within 4 s are nearest to (the true curves split into lines and arcs whose vertices lie within "
+        "1e-4 of the shape's diagonal of their chord or of a circle; segments away from the truth not counted), "
+        "with the counts right/counted.  Numbers: the numbers that store the curves: 3 per polyline vertex, or "
+        "for the parametric segments 6 per line, 14 per arc, 11 per full circle, 3 per B-spline control point "
+        "(the knots follow from their count), and (x) how many times fewer than the polylines they came from.\n\n"
      << "Noise: Gaussian, standard deviation of each coordinate in percent of the bounding-box diagonal.  "
      << (o.normals ? "The detector is given the exact normals (they fix only the orientation). "
                    : "The detector orients its own normals. ")
@@ -868,6 +1114,17 @@ int main(int argc, char** argv)
   if (!rows.empty()) {
     md << "## Shapes\n\n" << shape_table.str() << "\n## Synthetic shapes\n\n";
     synthetic_table(md, rows);
+    bool any_parametric = false;
+    for (const Row& r : rows) any_parametric = any_parametric || r.is_parametric;
+    if (any_parametric) {
+      md << "\n## Parametric curves\n\n"
+         << "The parametric rows beside the ellipsoid's polylines they were fitted to: F1 at 2 s, Chamfer and "
+            "Hausdorff distances (unit box), segments (lines/arcs/circles/B-splines) and their junctions, typed "
+            "segments (all, those on true lines, those on true arcs: right/counted; lenient: also counting a line "
+            "on a true arc that lies within the fit's tolerance of its chord, where the simpler type does fit), "
+            "numbers, time of the fit alone.\n\n";
+      parametric_table(md, rows);
+    }
   }
 
   if (!abc_rows.empty()) {
@@ -935,9 +1192,9 @@ int main(int argc, char** argv)
   if (o.min_f1 >= 0) {
     bool failed = false;
     for (const Row& r : rows)
-      if (r.method == "ellipsoid" && !(r.curve.f1[1] >= o.min_f1)) {
-        std::cerr << "regression: " << r.set << " " << noise_label(r.noise_percent) << " F1 @2s "
-                  << fixed(r.curve.f1[1]) << " < " << o.min_f1 << "\n";
+      if ((r.method == "ellipsoid" || r.method == "parametric") && !(r.curve.f1[1] >= o.min_f1)) {
+        std::cerr << "regression: " << r.set << " " << noise_label(r.noise_percent) << " " << r.method
+                  << " F1 @2s " << fixed(r.curve.f1[1]) << " < " << o.min_f1 << "\n";
         failed = true;
       }
     if (failed) return 1;

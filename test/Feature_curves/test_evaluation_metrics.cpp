@@ -200,6 +200,183 @@ TEST(EvaluationCurveScores, TypeAgreement)
 }
 
 // ---------------------------------------------------------------------------
+// Chamfer and Hausdorff distances.
+
+TEST(EvaluationDistances, UnitBoxScaleIsOneOverTheLargestSide)
+{
+  EXPECT_DOUBLE_EQ(unit_box_scale({Point_3(0, 0, 0), Point_3(2, 1, 0.5), Point_3(1, -0.5, 0)}), 0.5);
+  EXPECT_TRUE(std::isnan(unit_box_scale({})));
+  EXPECT_TRUE(std::isnan(unit_box_scale({Point_3(1, 1, 1)})));
+}
+
+// Two parallel lines 3 s apart, sampled at the same abscissas: every nearest
+// distance is 3 s, so both the Chamfer and the Hausdorff distances are 3 s
+// times the scale.
+TEST(EvaluationDistances, ParallelLines)
+{
+  const double scale = 0.5;
+  const Distance_scores d = score_distances(samples({line(0, 40 * s, 3 * s)}), samples({line(0, 40 * s)}), scale);
+  EXPECT_NEAR(d.detected_to_truth, 3 * s * scale, 1e-12);
+  EXPECT_NEAR(d.truth_to_detected, 3 * s * scale, 1e-12);
+  EXPECT_NEAR(d.chamfer, 3 * s * scale, 1e-12);
+  EXPECT_NEAR(d.hausdorff, 3 * s * scale, 1e-12);
+}
+
+// The detection covers the first half of the truth exactly and adds a point
+// 10 s away: from the detection, the mean is 10 s over its 81 samples; from
+// the truth, the second half is 0 to 20 s from the detection's end; the
+// Hausdorff distance is the farthest of all, 20 s.
+TEST(EvaluationDistances, DirectedMeansAndTheLargestDistance)
+{
+  const Sample_set truth = samples({line(0, 40 * s)});
+  const Sample_set detected = samples({line(0, 20 * s), Polyline{Point_3(10 * s, 10 * s, 0)}});
+  const Distance_scores d = score_distances(detected, truth, 1.0);
+  EXPECT_NEAR(d.detected_to_truth, 10 * s / 82, 1e-12);
+  // Truth samples k = 0..160 at k s / 4; those beyond 20 s are k s / 4 - 20 s
+  // from its end, unless the added point is nearer (never: it is 10 s up).
+  double sum = 0;
+  for (int k = 81; k <= 160; ++k) sum += k * s / 4 - 20 * s;
+  EXPECT_NEAR(d.truth_to_detected, sum / 161, 1e-12);
+  EXPECT_NEAR(d.chamfer, 0.5 * (10 * s / 82 + sum / 161), 1e-12);
+  EXPECT_NEAR(d.hausdorff, 20 * s, 1e-12);
+  // Point to point: a detection between two true samples is at a distance from them.
+  const Distance_scores between = score_distances(sample_points({Point_3(s / 8, 0, 0)}), truth, 1.0);
+  EXPECT_NEAR(between.detected_to_truth, s / 8, 1e-12);
+}
+
+TEST(EvaluationDistances, NothingDetectedOrOutsideTheRegion)
+{
+  const Sample_set truth = samples({line(0, 40 * s)});
+  EXPECT_TRUE(std::isnan(score_distances(Sample_set(), truth, 1.0).chamfer));
+  EXPECT_TRUE(std::isnan(score_distances(Sample_set(), truth, 1.0).hausdorff));
+  // The region leaves out the samples beyond x = 20 s, of both sets.
+  const Scoring_region left = [](const Point_3& p) { return p.x() <= 20 * s + 1e-12; };
+  const Distance_scores d = score_distances(samples({line(0, 20 * s)}), truth, 1.0, left);
+  EXPECT_NEAR(d.chamfer, 0.0, 1e-12);
+  EXPECT_NEAR(d.hausdorff, 0.0, 1e-12);
+}
+
+// ---------------------------------------------------------------------------
+// Lines and arcs of the truth, kinds of fitted segments.
+
+namespace {
+
+// n + 1 vertices on the circle of radius r around (cx, cy, 0), from angle a0
+// to a1 (radians), densified as the true curves are (every s / 10 along the
+// chords).
+Polyline tessellated_arc(double cx, double cy, double r, double a0, double a1, int n)
+{
+  Polyline vertices;
+  for (int k = 0; k <= n; ++k) {
+    const double a = a0 + (a1 - a0) * k / n;
+    vertices.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a), 0);
+  }
+  Polyline dense{vertices.front()};
+  for (std::size_t k = 1; k < vertices.size(); ++k)
+    for (int i = 1; i <= 10; ++i) dense.push_back(vertices[k - 1] + (i / 10.0) * (vertices[k] - vertices[k - 1]));
+  return dense;
+}
+
+std::vector<Primitive_kind> kinds_of(const std::vector<Primitive_piece>& pieces)
+{
+  std::vector<Primitive_kind> k;
+  for (const Primitive_piece& p : pieces) k.push_back(p.kind);
+  return k;
+}
+
+const double tiny = 1e-6;
+
+} // namespace
+
+TEST(EvaluationPrimitives, LinesArcsAndTheirJoins)
+{
+  typedef std::vector<Primitive_kind> Kinds;
+  const Primitive_kind L = Primitive_kind::LINE, A = Primitive_kind::ARC;
+  // A densified straight line: one line with all its points.
+  const std::vector<Primitive_piece> straight = split_into_primitives(line(0, 40 * s), tiny);
+  ASSERT_EQ(kinds_of(straight), (Kinds{L}));
+  EXPECT_EQ(straight[0].points.size(), line(0, 40 * s).size());
+  // An arc of 90 degrees tessellated in 8 chords, densified: one arc (the
+  // chords are inside the circle by far more than the tolerance, the vertices on it).
+  EXPECT_EQ(kinds_of(split_into_primitives(tessellated_arc(0, 0, 1, 0, pi / 2, 8), tiny)), (Kinds{A}));
+  // An L: two lines meeting at the corner.
+  Polyline ell = line(0, 20 * s);
+  for (int k = 1; k <= 20; ++k) ell.emplace_back(20 * s, k * s, 0);
+  const std::vector<Primitive_piece> corner = split_into_primitives(ell, tiny);
+  ASSERT_EQ(kinds_of(corner), (Kinds{L, L}));
+  EXPECT_EQ(corner[0].points.back(), Point_3(20 * s, 0, 0));
+  EXPECT_EQ(corner[1].points.front(), Point_3(20 * s, 0, 0));
+  // A line, then a tangent quarter circle of radius 1, then a line: the three, in order.
+  Polyline rounded = line(-1, 0, -1);
+  const Polyline quarter = tessellated_arc(0, 0, 1, -pi / 2, 0, 12);
+  rounded.insert(rounded.end(), quarter.begin() + 1, quarter.end());
+  for (int k = 1; k <= 10; ++k) rounded.emplace_back(1, 0.1 * k, 0);
+  EXPECT_EQ(kinds_of(split_into_primitives(rounded, tiny)), (Kinds{L, A, L}));
+  // A closed circle: one arc, closed.
+  Polyline circle = tessellated_arc(0, 0, 0.5, 0, 2 * pi, 40);
+  circle.back() = circle.front();
+  const std::vector<Primitive_piece> full = split_into_primitives(circle, tiny);
+  ASSERT_EQ(kinds_of(full), (Kinds{A}));
+  EXPECT_EQ(full[0].points.front(), full[0].points.back());
+  EXPECT_TRUE(std::isinf(full[0].chord_deviation));
+  EXPECT_NEAR(straight[0].chord_deviation, 0.0, 1e-15);
+  // An ellipse is no circle: more than one piece (short arcs).
+  Polyline ellipse;
+  for (int k = 0; k <= 200; ++k) ellipse.emplace_back(1.5 * std::cos(2 * pi * k / 200), 0.75 * std::sin(2 * pi * k / 200), 0);
+  ellipse.back() = ellipse.front();
+  EXPECT_GT(split_into_primitives(ellipse, tiny).size(), 4u);
+  // A larger tolerance takes the gentle arc for a line; nothing for fewer than two points.
+  EXPECT_EQ(kinds_of(split_into_primitives(tessellated_arc(0, 0, 100, 0, 0.008, 8), 1e-3)), (Kinds{L}));
+  EXPECT_TRUE(split_into_primitives(Polyline{Point_3(0, 0, 0)}, tiny).empty());
+}
+
+TEST(EvaluationPrimitives, SegmentsAreTypedByTheirPiece)
+{
+  // The truth: a line along x, then (far from it) an arc.
+  std::vector<Primitive_piece> truth = split_into_primitives(line(0, 40 * s), tiny);
+  const std::vector<Primitive_piece> half_circle =
+    split_into_primitives(tessellated_arc(0, 100 * s, 20 * s, 0, pi, 30), tiny);
+  ASSERT_EQ(truth.size(), 1u);
+  ASSERT_EQ(half_circle.size(), 1u);
+  truth.push_back(half_circle[0]);
+  ASSERT_EQ(truth[0].kind, Primitive_kind::LINE);
+  ASSERT_EQ(truth[1].kind, Primitive_kind::ARC);
+  // A line on the line (right), a spline on the arc (wrong), a line on the
+  // arc's chord (most of it more than 4 s away: still the arc's), a line far away (spurious).
+  const std::vector<Polyline> segments{line(0, 40 * s, 1 * s), truth[1].points, line(-20 * s, 20 * s, 100 * s),
+                                       line(0, 40 * s, 60 * s)};
+  const std::vector<Primitive_kind> kinds{Primitive_kind::LINE, Primitive_kind::SPLINE, Primitive_kind::LINE,
+                                          Primitive_kind::LINE};
+  const Typing_scores t = score_segment_types(segments, kinds, truth, s);
+  EXPECT_EQ(t.segments, 4u);
+  EXPECT_EQ(t.counted, 3u);
+  EXPECT_EQ(t.correct, 1u);
+  EXPECT_DOUBLE_EQ(t.share(), 1.0 / 3.0);
+  EXPECT_EQ(t.assigned[0], 1u);
+  EXPECT_EQ(t.right[0], 1u);
+  EXPECT_EQ(t.assigned[1], 2u);
+  EXPECT_EQ(t.right[1], 0u);
+  EXPECT_EQ(t.correct_lenient, 1u); // the arc is 20 s from its chord: no line at any tolerance below
+  // The arc typed as an arc: right.
+  const Typing_scores arc = score_segment_types({truth[1].points}, {Primitive_kind::ARC}, truth, s);
+  EXPECT_DOUBLE_EQ(arc.share(), 1.0);
+  // Its chord deviation is its radius (a half circle); a line on it is right
+  // only leniently, at a tolerance of 20 s or more, and the assignment is told.
+  EXPECT_NEAR(truth[1].chord_deviation, 20 * s, 1e-9);
+  std::vector<std::size_t> assignment;
+  const Typing_scores line_on_arc = score_segment_types({truth[1].points}, {Primitive_kind::LINE}, truth, s, 4.0,
+                                                        Scoring_region(), 20.001 * s, &assignment);
+  EXPECT_EQ(line_on_arc.correct, 0u);
+  EXPECT_EQ(line_on_arc.correct_lenient, 1u);
+  EXPECT_DOUBLE_EQ(line_on_arc.lenient_share(), 1.0);
+  EXPECT_EQ(assignment, (std::vector<std::size_t>{1}));
+  EXPECT_EQ(score_segment_types({truth[1].points}, {Primitive_kind::LINE}, truth, s, 4.0, Scoring_region(), 19.9 * s)
+              .correct_lenient,
+            0u);
+  EXPECT_TRUE(std::isnan(score_segment_types({}, {}, truth, s).share()));
+}
+
+// ---------------------------------------------------------------------------
 // Junctions.
 
 TEST(EvaluationJunctions, SharedEndsOfThreePolylinesAreAJunction)

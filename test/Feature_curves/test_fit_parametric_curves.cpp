@@ -2,19 +2,27 @@
 // an arc, a helix and a sine wave recover their type and parameters; a sharp
 // corner splits a polyline into two lines; junctions stay junctions (bitwise
 // identical end points); a closed square opens at its corners; the cube of
-// detect_feature_curves() gives 12 lines meeting in 8 corners; sampling back;
+// detect_feature_curves() gives 12 lines meeting in 8 corners; fandisk's
+// straight and circular creases are typed as lines and arcs; sampling back;
 // the named parameters are read; bad input is refused.
 #include <CGAL/Feature_curves/fit_parametric_curves.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
 
 #include "feature_shapes.h"
 
+// The fandisk of the accuracy evaluation, its creases, and a classifier of
+// them into lines and arcs that is independent of the library's fitter.
+#include "../../benchmark/Feature_curves/evaluation/metrics.h"
+#include "../../benchmark/Feature_curves/evaluation/shapes.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <limits>
 #include <optional>
 #include <random>
@@ -628,6 +636,103 @@ TEST(FitParametricCurvesCube, TwelveLinesMeetInEightCorners)
   EXPECT_EQ(sampled.junctions.size(), 8u);
   EXPECT_TRUE(junctions_are_consistent(sampled));
   EXPECT_EQ(near_miss_ends(sampled.polylines, 2 * spacing), 0u);
+}
+
+// ---------------------------------------------------------------------------
+// Fandisk: straight and circular creases.
+
+// CGAL's fandisk.off sampled as the accuracy evaluation samples it (60000
+// points uniform on its area, seed 4, no noise), its curves detected with the
+// defaults and fitted with the defaults.  The truth is the mesh's creases
+// (dihedral angle over 30 degrees, evaluation/shapes.h), split into lines and
+// arcs by split_into_primitives() of evaluation/metrics.h: runs of vertices
+// within 1e-4 of the diagonal (0.025 s) of their chord, or of the circle
+// through their ends and their middle vertex; simple geometry, not the
+// library's fitter.  Each segment goes to the true piece that most of its
+// samples (every s / 4, within 4 s of the truth) are nearest to, and is
+// typed right when it is a LINE on a line or a CIRCULAR_ARC on an arc; samples
+// nearer to the facet edges that the evaluation ignores (10-30 degrees) do
+// not vote.  Measured: 35 creases -> 64 true pieces (33 lines, 31 arcs); 38
+// segments (22 lines, 10 arcs, 6 B-splines), all on the truth, 26 typed right
+// (0.68; threshold 0.6): 17 of the 20 on lines, 9 of the 18 on arcs.  Most of
+// the others are B-splines over a line and the arc it runs into tangentially
+// (the fit splits at corners only), and lines on gentle arcs that stay within
+// about the tolerance of their chord.  Counting a line on an arc within the
+// tolerance of its chord as right too ("lenient"): 29 (0.76; threshold 0.7).
+// Both rates are asserted, and lines and arcs among the right ones.
+TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
+{
+  namespace FE = feature_curves_evaluation;
+  const std::string file = std::string(FEATURE_CURVES_MODELS_DIR) + "/fandisk.off";
+  if (!std::ifstream(file)) GTEST_SKIP() << file << " is absent (scripts/setup.sh unpacks it)";
+  const FE::Shape shape = FE::fandisk(file, 60000, 4);
+  const double diagonal = FE::bounding_box_diagonal(shape.points);
+  std::vector<FE::Primitive_piece> truth;
+  std::size_t true_kinds[3] = {0, 0, 0};
+  for (const FE::Polyline& crease : shape.truth.curves)
+    for (FE::Primitive_piece& piece : FE::split_into_primitives(crease, 1e-4 * diagonal)) {
+      ++true_kinds[int(piece.kind)];
+      truth.push_back(std::move(piece));
+    }
+
+  const Network curves = FC::detect_feature_curves(shape.points);
+  const double spacing = curves.statistics.average_spacing;
+  const Parametric_network net = FC::fit_parametric_curves(curves, spacing);
+
+  // Samples nearer to an ignored facet edge than to a crease, within 4 s of it, do not vote.
+  std::vector<FE::Polyline> truth_polylines;
+  for (const FE::Primitive_piece& piece : truth) truth_polylines.push_back(piece.points);
+  const FE::Sample_set truth_samples = FE::sample_polylines(truth_polylines, {}, spacing / 4);
+  const FE::Sample_set ignored_samples = FE::sample_polylines(shape.ignored, {}, spacing / 4);
+  const FE::Nearest_sample to_truth(truth_samples), to_ignored(ignored_samples);
+  const FE::Scoring_region region = [&](const Point_3& p) {
+    const double d = to_ignored(p).distance;
+    return !(d <= 4 * spacing && d < to_truth(p).distance);
+  };
+  std::vector<FE::Polyline> samples;
+  std::vector<FE::Primitive_kind> kinds;
+  std::size_t fitted_kinds[3] = {0, 0, 0};
+  for (const Parametric_segment& seg : net.segments) {
+    samples.push_back(seg.sample(spacing / 4));
+    kinds.push_back(FE::Primitive_kind(int(seg.type))); // LINE, CIRCULAR_ARC, CUBIC_BSPLINE in that order
+    ++fitted_kinds[int(seg.type)];
+  }
+  std::vector<std::size_t> piece_of;
+  const FE::Typing_scores typing = FE::score_segment_types(samples, kinds, truth, spacing, 4.0, region,
+                                                           CGAL::to_double(net.tolerance), &piece_of);
+  auto length = [](const FE::Polyline& p) {
+    double l = 0;
+    for (std::size_t i = 1; i < p.size(); ++i) l += std::sqrt(CGAL::squared_distance(p[i - 1], p[i]));
+    return l;
+  };
+  static const char* names[] = {"LINE", "CIRCULAR_ARC", "CUBIC_BSPLINE"};
+  for (std::size_t k = 0; k < net.size(); ++k) {
+    if (piece_of[k] == FE::Sample_set::no_curve || kinds[k] == truth[piece_of[k]].kind) continue;
+    const FE::Primitive_piece& piece = truth[piece_of[k]];
+    std::cout << "[ measured ]   mistyped: " << names[int(net.segments[k].type)] << " of " << length(samples[k]) / spacing
+              << " s (error " << net.segments[k].fitting_error / spacing << " s";
+    if (net.segments[k].type == Curve_type::CIRCULAR_ARC) std::cout << ", radius " << net.segments[k].radius / spacing << " s";
+    std::cout << ") on a true " << FE::kind_name(piece.kind) << " of " << length(piece.points) / spacing
+              << " s (its chord within " << piece.chord_deviation / spacing << " s)\n";
+  }
+
+  std::cout << "[ measured ] fandisk: " << shape.truth.curves.size() << " creases -> " << truth.size()
+            << " true pieces (" << true_kinds[0] << " lines, " << true_kinds[1] << " arcs); " << curves.size()
+            << " polylines -> " << net.size() << " segments (" << fitted_kinds[0] << " lines, " << fitted_kinds[1]
+            << " arcs, " << fitted_kinds[2] << " B-splines), " << net.junctions.size() << " junctions; "
+            << typing.counted << " on the truth, " << typing.correct << " typed right: share " << typing.share()
+            << " (lenient: " << typing.lenient_share() << ")"
+            << "; on lines " << typing.right[0] << "/" << typing.assigned[0] << ", on arcs " << typing.right[1] << "/"
+            << typing.assigned[1] << "\n";
+  ASSERT_GE(true_kinds[0], 10u); // the classifier sees both kinds in the truth
+  ASSERT_GE(true_kinds[1], 10u);
+  ASSERT_GE(typing.counted, 20u);
+  EXPECT_GE(typing.share(), 0.6);
+  EXPECT_GE(typing.lenient_share(), 0.7);
+  EXPECT_GE(typing.right[0], 1u) << "no crease typed as a line";
+  EXPECT_GE(typing.right[1], 1u) << "no crease typed as an arc";
+  EXPECT_GE(typing.right[0], 12u); // measured 17 of 20
+  EXPECT_GE(typing.right[1], 6u);  // measured 9 of 18
 }
 
 // ---------------------------------------------------------------------------

@@ -379,6 +379,83 @@ feature_curves_cli_test(replaces_files 0 "${cube_curves}"
   ARGS cube.xyz -o ${out}/replaced.polylines.txt)
 feature_curves_file_test(replaces_files ${out}/replaced.polylines.txt "^[0-9]+ -?[0-9]")
 
+# Parametric curves (--parametric, --parametric-polylines): on the cube, 12
+# lines meeting in 8 corners of degree 3; the JSON checked against its schema
+# by check_parametric_json.cmake (CMake's JSON parser), the sampled polylines
+# one per segment, the parameters of the fit in the summary.
+set(check_parametric_script ${CMAKE_CURRENT_SOURCE_DIR}/tests/check_parametric_json.cmake)
+feature_curves_cli_test(parametric 0
+  "${cube_curves}.*\nparametric +12 segments \\(12 lines, 0 arcs, 0 circles, 0 B-splines\\), 8 junctions, tolerance [0-9.e+-]+, [0-9.]+ s\n.*wrote +.*cube.parametric.json\nwrote +.*cube_parametric.polylines.txt\n"
+  EXISTING ${out}/cube.parametric.json ${out}/cube_parametric.polylines.txt ${out}/parametric_summary.json
+  ARGS cube.xyz --parametric ${out}/cube.parametric.json --parametric-polylines ${out}/cube_parametric.polylines.txt
+       --json ${out}/parametric_summary.json)
+add_test(NAME feature_curves_cli_parametric_schema
+         COMMAND ${CMAKE_COMMAND} -DFILE=${out}/cube.parametric.json -DSEGMENTS=12 -DLINES=12 -DARCS=0 -DCIRCLES=0
+                 -DBSPLINES=0 -DJUNCTIONS=8 -DJUNCTION_DEGREE=3 -P ${check_parametric_script})
+set_tests_properties(feature_curves_cli_parametric_schema PROPERTIES FIXTURES_REQUIRED feature_curves_cli_parametric)
+feature_curves_file_test(parametric
+  ${out}/cube_parametric.polylines.txt "^([1-9][0-9]*( -?[0-9][0-9.e+-]*)+\n)+$"
+  ${out}/cube_parametric.polylines.txt "^[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n[^\n]+\n$"
+  ${out}/cube.parametric.json "^{\n  \"version\": 1,\n  \"average_spacing\": [0-9.e+-]+,\n  \"tolerance\": [0-9.e+-]+,\n  \"junctions\": .\n    {\"id\": 0, \"point\": \\[-?[0-9.e+-]+, -?[0-9.e+-]+, -?[0-9.e+-]+\\], \"degree\": 3},\n"
+  ${out}/cube.parametric.json "\"segments\": .\n    {\n      \"type\": \"line\",\n      \"feature\": \"ridge\",\n      \"polyline\": [0-9]+,\n      \"source\": .[^\n]*,\n      \"target\": .[^\n]*,\n      \"source_junction\": [0-7],\n      \"target_junction\": [0-7],\n      \"fitting_error\": [0-9.e+-]+\n    },"
+  ${out}/parametric_summary.json "\"fitting_tolerance\": {\"value\": 2, \"default\": true}"
+  ${out}/parametric_summary.json "\"corner_angle\": {\"value\": 45, \"default\": true}"
+  ${out}/parametric_summary.json "\"parametric_segments\": 12,\n    \"parametric_lines\": 12,"
+  ${out}/parametric_summary.json "\"parametric_junctions\": 8\n"
+  ${out}/parametric_summary.json "\"fitting\": [0-9.e+-]+\n"
+  ${out}/parametric_summary.json "{\"option\": \"--parametric\", \"file\": \"[^\"]*cube.parametric.json\"}")
+# Without the parametric outputs, nothing of the fit in the summary.
+feature_curves_file_test(all_outputs_without_fit ${out}/all.json "!fitting_tolerance|parametric")
+set_tests_properties(feature_curves_cli_all_outputs_without_fit_files PROPERTIES FIXTURES_REQUIRED feature_curves_cli_all_outputs)
+# The options of the fit, given: in the summary as given.
+feature_curves_cli_test(parametric_options 0 "parametric +[1-9][0-9]* segments"
+  EXISTING ${out}/given.parametric.json ${out}/given_parametric.json
+  ARGS cube.xyz --parametric ${out}/given.parametric.json --fitting-tolerance=3 --corner-angle 60
+       --json ${out}/given_parametric.json)
+feature_curves_file_test(parametric_options
+  ${out}/given_parametric.json "\"fitting_tolerance\": {\"value\": 3, \"default\": false}"
+  ${out}/given_parametric.json "\"corner_angle\": {\"value\": 60, \"default\": false}")
+# Only the sampled polylines: the fit runs for them alone.
+feature_curves_cli_test(parametric_polylines_only 0 "parametric +12 segments"
+  EXISTING ${out}/only_parametric.polylines.txt
+  ARGS cube.pwn --parametric-polylines ${out}/only_parametric.polylines.txt --corner-angle 30)
+# Bad values of the options of the fit are usage errors (status 1), and nothing is written.
+set(tolerance_range "out of range \\(expected a positive number of average spacings\\)")
+set(angle_range "out of range \\(expected an angle in degrees, in \\(0, 180\\)\\)")
+foreach(bad "zero_tolerance;--fitting-tolerance;0;'0' is ${tolerance_range}"
+            "negative_tolerance;--fitting-tolerance;-1;'-1' is ${tolerance_range}"
+            "malformed_tolerance;--fitting-tolerance;2s;'2s' is not a number"
+            "infinite_tolerance;--fitting-tolerance;inf;'inf' is not finite"
+            "zero_corner_angle;--corner-angle;0;'0' is ${angle_range}"
+            "straight_corner_angle;--corner-angle;180;'180' is ${angle_range}"
+            "negative_corner_angle;--corner-angle;-30;'-30' is ${angle_range}"
+            "nan_corner_angle;--corner-angle;nan;'nan' is not finite")
+  list(GET bad 0 name)
+  list(GET bad 1 option)
+  list(GET bad 2 value)
+  list(GET bad 3 message)
+  feature_curves_cli_test(parametric_${name} 1 "option ${option}: ${message}"
+    ABSENT ${out}/bad.parametric.json
+    ARGS cube.xyz --parametric ${out}/bad.parametric.json ${option} "${value}")
+endforeach()
+feature_curves_cli_test(parametric_missing_value 1 "option --corner-angle needs a value"
+  ARGS cube.xyz --parametric ${out}/x.json --corner-angle)
+feature_curves_cli_test(parametric_empty_value 1 "option --fitting-tolerance: missing value \\(expected a positive"
+  ARGS cube.xyz --parametric ${out}/x.json --fitting-tolerance=)
+feature_curves_cli_test(fitting_without_parametric 1
+  "the options --fitting-tolerance and --corner-angle need --parametric FILE.json or --parametric-polylines FILE"
+  ABSENT ${out}/unfitted.polylines.txt
+  ARGS cube.xyz -o ${out}/unfitted.polylines.txt --fitting-tolerance 1.5)
+feature_curves_cli_test(parametric_same_file 1 "options --parametric and --parametric-polylines name the same file"
+  ARGS cube.xyz --parametric ${out}/same.json --parametric-polylines ${out}/same.json)
+feature_curves_cli_test(parametric_refused_keeps_files 3 "neighbor_radius_factor must be positive"
+  PRESERVED ${out}/kept.parametric.json ${out}/kept_parametric.polylines.txt
+  ARGS cube.xyz --parametric ${out}/kept.parametric.json --parametric-polylines ${out}/kept_parametric.polylines.txt
+       --kappa -1)
+feature_curves_cli_test(help_parametric 0
+  "Parametric curves.*--parametric FILE.*--parametric-polylines FILE.*--fitting-tolerance S.*default:[ \n]+2;[ \n]+fitting_tolerance.*--corner-angle DEG.*default:[ \n]+45;[ \n]+corner_angle.*Picture"
+  ARGS --help)
+
 # Unit tests of the tool's headers (writers, progress bar, picture, new options).
 find_package(GTest QUIET)
 if(GTest_FOUND)

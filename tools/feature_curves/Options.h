@@ -30,6 +30,23 @@ namespace feature_curves_tool {
 /// feature direction) or its "incremental" one (Pang & Pang's growing sphere).
 enum class Heuristic { ELLIPSOID, INCREMENTAL };
 
+/// Defaults of `fit_parametric_curves()`, which the library keeps in its
+/// header; the tests check that both agree.
+struct Fitting_defaults
+{
+  static constexpr double fitting_tolerance = 2.0; // in average spacings
+  static constexpr double corner_angle = 45.0;     // degrees
+};
+
+/// The parameters of `fit_parametric_curves()` (`--fitting-tolerance`,
+/// `--corner-angle`); an unset member means the library's default.  The
+/// parser checks their ranges, so that a bad value is a usage error.
+struct Fitting_parameters
+{
+  std::optional<double> fitting_tolerance; // in average spacings, positive
+  std::optional<double> corner_angle;      // degrees, in (0, 180)
+};
+
 /// Defaults of the parameters whose defaults the library keeps outside
 /// `internal::Default_parameters` (its `Fit_settings`); the tests check that
 /// both agree.  Without --neighbors the library chooses k itself: this one on
@@ -126,6 +143,8 @@ struct Options
   std::string points_output; ///< --points: the input points coloured by phase, PLY
   std::string json_output;  ///< --json: summary of the run
   std::string render_output; ///< --render: a picture, PNG
+  std::string parametric_output; ///< --parametric: the fitted lines, arcs and B-splines, JSON
+  std::string parametric_polylines_output; ///< --parametric-polylines: those sampled back into polylines
   std::string config_file;  ///< --config
   bool binary = false;      ///< --binary: binary PLY files
   bool help = false;
@@ -135,7 +154,11 @@ struct Options
   Progress_mode progress = Progress_mode::AUTO;
   Render_options render;
   Parameters parameters;
+  Fitting_parameters fitting;
   std::vector<std::string> notes; ///< remarks for the user (e.g. ignored keys)
+
+  /// Whether the run fits parametric curves (an output needs them).
+  bool fits_parametric_curves() const { return !parametric_output.empty() || !parametric_polylines_output.empty(); }
 
   /// The files this run writes, in the order it writes them, with their options.
   std::vector<std::pair<const char*, std::string>> output_files() const
@@ -148,6 +171,8 @@ struct Options
     add("--types", types_output);
     add("--ply", ply_output);
     add("--obj", obj_output);
+    add("--parametric", parametric_output);
+    add("--parametric-polylines", parametric_polylines_output);
     add("--points", points_output);
     add("--render", render_output);
     add("--json", json_output);
@@ -284,6 +309,21 @@ inline std::array<double, 2> parse_view(std::string_view value)
   if (!(view[1] >= -90 && view[1] <= 90))
     throw Usage_error("option --view: the elevation " + quote(value.substr(comma + 1)) + " is not in [-90, 90]");
   return view;
+}
+
+// The value of --fitting-tolerance (positive) or --corner-angle (in (0, 180)):
+// a finite number in range, else a usage error naming the option.
+inline double parse_fitting_value(const std::string& option, std::string_view value)
+{
+  namespace io = CGAL::Feature_curves::IO::internal;
+  const bool angle = option == "--corner-angle";
+  const char* expected = angle ? "an angle in degrees, in (0, 180)" : "a positive number of average spacings";
+  double x = 0;
+  const Number_status s = io::parse_double(value, x);
+  if (s != Number_status::OK) throw Usage_error("option " + option + ": " + number_error(value, s, expected));
+  if (angle ? !(x > 0 && x < 180) : !(x > 0))
+    throw Usage_error("option " + option + ": " + quote(value) + " is out of range (expected " + expected + ")");
+  return x;
 }
 
 // "W" or "WxH", in pixels, each in [16, 8192].
@@ -423,13 +463,16 @@ inline Options parse_command_line(const std::vector<std::string>& arguments)
       options.config_file = value();
       if (options.config_file.empty()) throw Usage_error("option --config needs a file name");
     } else if (name == "--ply" || name == "--obj" || name == "--points" || name == "--json" ||
-               name == "--render" || name == "--render-curve-types") {
-      std::string& file = name == "--ply"      ? options.ply_output
-                        : name == "--obj"      ? options.obj_output
-                        : name == "--points"   ? options.points_output
-                        : name == "--json"     ? options.json_output
-                        : name == "--render"   ? options.render_output
-                                               : options.render.curve_types_file;
+               name == "--render" || name == "--render-curve-types" || name == "--parametric" ||
+               name == "--parametric-polylines") {
+      std::string& file = name == "--ply"        ? options.ply_output
+                        : name == "--obj"        ? options.obj_output
+                        : name == "--points"     ? options.points_output
+                        : name == "--json"       ? options.json_output
+                        : name == "--render"     ? options.render_output
+                        : name == "--parametric" ? options.parametric_output
+                        : name == "--parametric-polylines" ? options.parametric_polylines_output
+                                                 : options.render.curve_types_file;
       file = value();
       if (file.empty()) throw Usage_error("option " + name + " needs a file name");
     } else if (name == "--sequential" || name == "--binary" || name == "-q" || name == "--quiet" ||
@@ -440,6 +483,10 @@ inline Options parse_command_line(const std::vector<std::string>& arguments)
                  : name == "--version"    ? options.version
                                           : options.quiet;
       flag = true;
+    } else if (name == "--fitting-tolerance") {
+      options.fitting.fitting_tolerance = internal::parse_fitting_value(name, value());
+    } else if (name == "--corner-angle") {
+      options.fitting.corner_angle = internal::parse_fitting_value(name, value());
     } else if (name == "--progress") {
       const std::string v = internal::lower(value());
       if (v == "auto") options.progress = Progress_mode::AUTO;
@@ -554,16 +601,17 @@ inline void apply_configuration(const Configuration& configuration, Options& opt
 }
 
 /// \throws Usage_error if the input or every output is missing (not needed with
-/// --help or --version), if two outputs are the same file, or if options of the
-/// picture are given without --render.
+/// --help or --version), if two outputs are the same file, if options of the
+/// picture are given without --render, or options of the fit without an output
+/// of parametric curves.
 inline void check_complete(const Options& options)
 {
   if (options.help || options.version) return;
   if (options.input.empty()) throw Usage_error("missing INPUT (see --help)");
   const auto files = options.output_files();
   if (files.empty())
-    throw Usage_error("missing -o OUTPUT.polylines.txt, or another output (--ply, --obj, --points, --json, "
-                      "--render; see --help)");
+    throw Usage_error("missing -o OUTPUT.polylines.txt, or another output (--ply, --obj, --parametric, "
+                      "--parametric-polylines, --points, --json, --render; see --help)");
   for (std::size_t i = 0; i < files.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (files[i].second == files[j].second)
@@ -579,6 +627,10 @@ inline void check_complete(const Options& options)
                       "--render-curve-types need --render FILE.png");
   if (!r.curve_types_file.empty() && r.curves_file.empty())
     throw Usage_error("option --render-curve-types needs --render-curves FILE");
+  if (!options.fits_parametric_curves() &&
+      (options.fitting.fitting_tolerance || options.fitting.corner_angle))
+    throw Usage_error("the options --fitting-tolerance and --corner-angle need --parametric FILE.json or "
+                      "--parametric-polylines FILE");
 }
 
 /// Exit statuses of the tool.
@@ -671,6 +723,23 @@ inline std::string help_text(const std::string& program)
                        "ground_truth (ignored), and every parameter below by its long name with '_' "
                        "for '-' (max_gap=...). The command line overrides the file.");
 
+  s << "\nParametric curves (CGAL::Feature_curves::fit_parametric_curves: each polyline split at its corners,\n"
+       "then each piece the simplest of a line, a circular arc or a cubic B-spline within the tolerance;\n"
+       "curves that met still meet, at re-estimated junctions):\n";
+  row("--parametric FILE", "the fitted segments as JSON (schema in doc/Feature_curves/tool.md): version, "
+                           "average_spacing, tolerance, junctions (id, point, degree), segments (type line, arc, "
+                           "circle or bspline; feature ridge or valley; source, target, their junction ids or "
+                           "null, fitting_error, and the parameters of the type); 17 significant digits");
+  row("--parametric-polylines FILE", "the fitted segments sampled back into polylines at the average "
+                                     "spacing, one per segment, in the format of -o, for viewers");
+  row("--fitting-tolerance S", "the largest distance, both ways, between a fitted segment and its piece of "
+                               "polyline, in average spacings, positive [default: " +
+                                 internal::number_text(Fitting_defaults::fitting_tolerance) +
+                                 "; fitting_tolerance]");
+  row("--corner-angle DEG", "the turn of the tangent, in degrees, in (0, 180), above which a polyline is split "
+                            "before fitting [default: " +
+                              internal::number_text(Fitting_defaults::corner_angle) + "; corner_angle]");
+
   s << "\nPicture (headless: no display needed):\n";
   row("--render FILE", "draw the points (shaded splats) and the curves (ridges red, valleys blue, junctions "
                        "black) into a PNG, one view beside the other");
@@ -717,8 +786,9 @@ inline std::string help_text(const std::string& program)
     internal::wrap(s, meaning, 4 + std::to_string(code(e)).size(), 5);
   };
   status(Exit_status::SUCCESS, "success");
-  status(Exit_status::USAGE, "usage error: unknown option, missing or malformed value, bad configuration "
-                             "file, missing INPUT or output");
+  status(Exit_status::USAGE, "usage error: unknown option, missing or malformed value (or, for "
+                             "--fitting-tolerance and --corner-angle, out of range), bad configuration file, "
+                             "missing INPUT or output");
   status(Exit_status::INPUT, "input file (or a file of --render-curves) missing, unreadable, of unknown type, "
                             "malformed or without points");
   status(Exit_status::REFUSED, "parameters or input refused by the library (its Invalid_input_error message "

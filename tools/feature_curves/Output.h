@@ -15,6 +15,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/fit_parametric_curves.h>
 #include <CGAL/IO/io.h>
 #include <CGAL/Point_set_3/IO/PLY.h>
 
@@ -446,12 +447,18 @@ inline void write_points_ply(std::ostream& os, const Point_set& points, const st
 
 /// A small JSON writer: values are appended in order, commas and nesting
 /// handled; a container opened `on_one_line` keeps its members on one line.
-/// Non-finite numbers, which JSON lacks, are written as the strings "inf",
-/// "-inf" and "nan".
+/// Numbers are written in their shortest form that reads back exactly, or
+/// with a fixed number of significant digits (`significant_digits`, as
+/// printf's %.17g).  Non-finite numbers, which JSON lacks, are written as the
+/// strings "inf", "-inf" and "nan".
 class Json_writer
 {
 public:
-  explicit Json_writer(std::ostream& os) : m_os(os) {}
+  /// \param significant_digits 0 for the shortest exact form, else 1 to 17.
+  explicit Json_writer(std::ostream& os, int significant_digits = 0)
+    : m_os(os), m_digits(std::max(0, std::min(17, significant_digits)))
+  {
+  }
 
   Json_writer& begin_object(const char* key = nullptr, bool on_one_line = false)
   {
@@ -484,10 +491,29 @@ public:
     else if (std::isinf(v)) string(v > 0 ? "inf" : "-inf");
     else {
       char buffer[64];
-      const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v); // shortest round trip
+      const auto result = m_digits == 0
+                            ? std::to_chars(buffer, buffer + sizeof(buffer), v) // shortest round trip
+                            : std::to_chars(buffer, buffer + sizeof(buffer), v, std::chars_format::general, m_digits);
       m_os.write(buffer, result.ptr - buffer);
     }
     return *this;
+  }
+  /// The JSON `null`.
+  Json_writer& null(const char* key)
+  {
+    prefix(key);
+    m_os << "null";
+    return *this;
+  }
+  /// A point or vector as an array of its three coordinates, on one line.
+  template <class P>
+  Json_writer& triple(const char* key, const P& p)
+  {
+    begin_array(key, true);
+    value(nullptr, double(CGAL::to_double(p.x())));
+    value(nullptr, double(CGAL::to_double(p.y())));
+    value(nullptr, double(CGAL::to_double(p.z())));
+    return end_array();
   }
   Json_writer& value(const char* key, std::size_t v)
   {
@@ -563,8 +589,90 @@ private:
   }
 
   std::ostream& m_os;
+  int m_digits;
   std::vector<Level> m_levels; // the open containers
 };
+
+typedef fc::Parametric_curve_network<Kernel> Parametric_network;
+
+/// The name of a segment's type in the JSON of `--parametric`: "line", "arc",
+/// "circle" (a closed arc) or "bspline".
+inline const char* parametric_type_name(const fc::Parametric_segment<Kernel>& segment)
+{
+  switch (segment.type) {
+  case fc::Parametric_curve_type::LINE: return "line";
+  case fc::Parametric_curve_type::CIRCULAR_ARC: return segment.is_closed() ? "circle" : "arc";
+  default: return "bspline";
+  }
+}
+
+/// The version of the schema that `write_parametric_json()` writes.
+constexpr std::size_t parametric_json_version = 1;
+
+/*!
+  Writes the fitted segments as JSON (the schema is documented in
+  doc/Feature_curves/tool.md, "Parametric curves"), every number with 17
+  significant digits:
+
+      {"version": 1, "average_spacing": s, "tolerance": t,
+       "junctions": [{"id": 0, "point": [x, y, z], "degree": 3}, ...],
+       "segments": [{"type": "line" | "arc" | "circle" | "bspline", "feature": "ridge" | "valley",
+                     "polyline": i, "source": [x, y, z], "target": [x, y, z],
+                     "source_junction": id | null, "target_junction": id | null, "fitting_error": e,
+                     arc and circle: "center", "normal", "radius", "angle";
+                     bspline: "degree": 3, "control_points": [[x, y, z], ...], "knots": [...]}, ...]}
+
+  `polyline` is the index of the polyline the segment was fitted to, in the
+  order of `-o`.  An end at a junction is the junction's point, identical.
+*/
+inline void write_parametric_json(std::ostream& os, const Parametric_network& network)
+{
+  Json_writer json(os, 17);
+  json.begin_object()
+    .value("version", parametric_json_version)
+    .value("average_spacing", double(network.average_spacing))
+    .value("tolerance", double(network.tolerance));
+  json.begin_array("junctions");
+  for (std::size_t j = 0; j < network.junctions.size(); ++j)
+    json.begin_object(nullptr, true)
+      .value("id", j)
+      .triple("point", network.junctions[j])
+      .value("degree", network.degree(j))
+      .end_object();
+  json.end_array();
+  json.begin_array("segments");
+  typedef fc::Parametric_segment<Kernel> Segment;
+  for (const Segment& segment : network.segments) {
+    json.begin_object()
+      .value("type", parametric_type_name(segment))
+      .value("feature", type_name(segment.feature_type))
+      .value("polyline", segment.polyline)
+      .triple("source", segment.source)
+      .triple("target", segment.target);
+    auto junction = [&](const char* key, std::size_t j) {
+      if (j == Segment::no_junction) json.null(key);
+      else json.value(key, j);
+    };
+    junction("source_junction", segment.source_junction);
+    junction("target_junction", segment.target_junction);
+    json.value("fitting_error", double(segment.fitting_error));
+    if (segment.type == fc::Parametric_curve_type::CIRCULAR_ARC) {
+      json.triple("center", segment.center)
+        .triple("normal", segment.normal)
+        .value("radius", double(segment.radius))
+        .value("angle", double(segment.angle));
+    } else if (segment.type == fc::Parametric_curve_type::CUBIC_BSPLINE) {
+      json.value("degree", std::size_t(3)).begin_array("control_points");
+      for (const Point_3& p : segment.control_points) json.triple(nullptr, p);
+      json.end_array().begin_array("knots", true);
+      for (double u : segment.knots) json.value(nullptr, u);
+      json.end_array();
+    }
+    json.end_object();
+  }
+  json.end_array();
+  json.end_object().finish();
+}
 
 } // namespace feature_curves_tool
 

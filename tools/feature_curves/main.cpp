@@ -1,5 +1,6 @@
 // feature_curves: detects the ridge and valley curves of a point cloud and
-// writes them as polylines, PLY, OBJ, a summary and a picture.  Parsing is in
+// writes them as polylines, PLY, OBJ, parametric curves (lines, arcs and
+// B-splines fitted to them), a summary and a picture.  Parsing is in
 // Options.h, reading in Input.h, the writers in Output.h, the picture in
 // Render.h, the progress bar in Progress_bar.h; this file runs the detection
 // and reports.  `feature_curves --help` documents it.
@@ -154,6 +155,54 @@ void detect(const Point_set& points, const Parameters& p, const std::function<bo
     detect<ConcurrencyTag>(points, p, fc::Oriented_ellipsoid_neighborhood(), callback, d);
 }
 
+// The parametric curves fitted to the detected ones (--parametric, --parametric-polylines).
+struct Fitting
+{
+  bool ran = false;
+  Parametric_network network;
+  Used_value fitting_tolerance, corner_angle;
+  double seconds = 0;
+};
+
+struct Parametric_counts
+{
+  std::size_t lines = 0, arcs = 0, circles = 0, bsplines = 0;
+  explicit Parametric_counts(const Parametric_network& n)
+  {
+    for (const auto& segment : n.segments) {
+      const std::string type = parametric_type_name(segment);
+      lines += type == "line";
+      arcs += type == "arc";
+      circles += type == "circle";
+      bsplines += type == "bspline";
+    }
+  }
+};
+
+// Fits the curves of `n`; the tolerance is in units of the spacing the library measured.
+Fitting fit(const Network& n, const Fitting_parameters& p)
+{
+  Fitting f;
+  f.ran = true;
+  f.fitting_tolerance = used(p.fitting_tolerance, p.fitting_tolerance.value_or(Fitting_defaults::fitting_tolerance));
+  f.corner_angle = used(p.corner_angle, p.corner_angle.value_or(Fitting_defaults::corner_angle));
+  const Clock::time_point start = Clock::now();
+  f.network = fc::fit_parametric_curves(
+    n, n.statistics.average_spacing,
+    fcp::combine(fcp::fitting_tolerance(p.fitting_tolerance), fcp::corner_angle(p.corner_angle)));
+  f.seconds = seconds_since(start);
+  return f;
+}
+
+void report_fitting(const Fitting& f)
+{
+  const Parametric_counts c(f.network);
+  std::cout << "parametric " << f.network.size() << " segments (" << c.lines << " lines, " << c.arcs << " arcs, "
+            << c.circles << " circles, " << c.bsplines << " B-splines), " << f.network.junctions.size()
+            << " junctions, tolerance " << f.network.tolerance << ", " << std::fixed << std::setprecision(3)
+            << f.seconds << " s" << std::defaultfloat << "\n";
+}
+
 std::string read_text_file(const std::string& path)
 {
   std::error_code error;
@@ -208,7 +257,7 @@ void report(const Options& options, const Point_set& points, const Network& resu
 }
 
 void write_json(std::ostream& os, const Options& options, const Point_set& points, const Detection& d,
-                double reading_seconds)
+                const Fitting& fitting, double reading_seconds)
 {
   const Network& n = d.network;
   const fc::Detection_statistics& s = n.statistics;
@@ -252,6 +301,10 @@ void write_json(std::ostream& os, const Options& options, const Point_set& point
     .value("default", u.join_t_junctions_default)
     .end_object();
   parameter("minimum_curve_length", u.minimum_curve_length);
+  if (fitting.ran) { // the parameters of fit_parametric_curves, when it ran
+    parameter("fitting_tolerance", fitting.fitting_tolerance);
+    parameter("corner_angle", fitting.corner_angle);
+  }
   json.end_object();
 
   json.begin_object("scale").value("average_spacing", s.average_spacing).value("noise", s.noise)
@@ -269,8 +322,17 @@ void write_json(std::ostream& os, const Options& options, const Point_set& point
     .value("valleys", counts.valleys)
     .value("closed_curves", counts.closed)
     .value("curve_vertices", counts.vertices)
-    .value("junctions", n.junctions.size())
-    .end_object();
+    .value("junctions", n.junctions.size());
+  if (fitting.ran) {
+    const Parametric_counts c(fitting.network);
+    json.value("parametric_segments", fitting.network.size())
+      .value("parametric_lines", c.lines)
+      .value("parametric_arcs", c.arcs)
+      .value("parametric_circles", c.circles)
+      .value("parametric_bsplines", c.bsplines)
+      .value("parametric_junctions", fitting.network.junctions.size());
+  }
+  json.end_object();
 
   const double detection = s.phase_seconds[0] + s.phase_seconds[1] + s.phase_seconds[2] + s.phase_seconds[3];
   json.begin_object("seconds")
@@ -279,8 +341,9 @@ void write_json(std::ostream& os, const Options& options, const Point_set& point
     .value("phase_2", s.phase_seconds[1])
     .value("phase_3", s.phase_seconds[2])
     .value("phase_4", s.phase_seconds[3])
-    .value("detection", detection)
-    .end_object();
+    .value("detection", detection);
+  if (fitting.ran) json.value("fitting", fitting.seconds);
+  json.end_object();
   json.value("concurrency", options.sequential ? "sequential" : "parallel_if_available");
 
   json.begin_array("outputs");
@@ -430,6 +493,12 @@ int run(const std::vector<std::string>& arguments)
   if (!options.quiet) report(options, points, d.network);
 
   const Network& n = d.network;
+  Fitting fitting;
+  if (options.fits_parametric_curves()) {
+    fitting = fit(n, options.fitting);
+    if (!options.quiet) report_fitting(fitting);
+  }
+  if (interrupt_requested.load()) throw Interrupted();
   std::vector<Point_phase> phases;
   if (!options.points_output.empty() ||
       (!options.render_output.empty() && options.render.point_colors == Point_colors::PHASE))
@@ -445,6 +514,10 @@ int run(const std::vector<std::string>& arguments)
   if (Atomic_output* out = written("--types")) write_types(out->stream(), n.types);
   if (Atomic_output* out = written("--ply")) write_curves_ply(out->stream(), n.polylines, n.types, options.binary);
   if (Atomic_output* out = written("--obj")) write_curves_obj(out->stream(), n.polylines, n.types);
+  if (Atomic_output* out = written("--parametric")) write_parametric_json(out->stream(), fitting.network);
+  if (Atomic_output* out = written("--parametric-polylines"))
+    if (!fc::IO::write_polylines(out->stream(), fitting.network.sample(n.statistics.average_spacing).polylines))
+      throw Output_error("error while writing '" + out->path() + "'");
   if (Atomic_output* out = written("--points"))
     write_points_ply(out->stream(), points, phases, d.candidates, options.binary);
   if (Atomic_output* out = written("--render")) {
@@ -452,7 +525,7 @@ int run(const std::vector<std::string>& arguments)
     const std::string error = image.write_png(out->temporary_path());
     if (!error.empty()) throw Output_error("cannot write '" + out->path() + "' (" + error + ")");
   }
-  if (Atomic_output* out = written("--json")) write_json(out->stream(), options, points, d, reading_seconds);
+  if (Atomic_output* out = written("--json")) write_json(out->stream(), options, points, d, fitting, reading_seconds);
 
   for (const auto& out : outputs) out->close();
   if (interrupt_requested.load()) throw Interrupted();

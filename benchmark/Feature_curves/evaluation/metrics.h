@@ -18,6 +18,11 @@
 // Samples are evenly spaced along the curves, so these shares are shares of
 // curve length.  Only the samples inside the scoring region count (the
 // reference sets are whole: a counted sample may be matched by one outside).
+//
+// Also: Chamfer and Hausdorff distances as the learning methods report them
+// (`score_distances()`), and the kinds of fitted parametric segments against
+// the lines and arcs of the truth (`split_into_primitives()`,
+// `score_segment_types()`).
 #ifndef FEATURE_CURVES_EVALUATION_METRICS_H
 #define FEATURE_CURVES_EVALUATION_METRICS_H
 
@@ -462,6 +467,303 @@ inline Fragmentation_scores score_fragmentation(const Sample_set& detected, cons
     if (assigned[c]) {
       ++scores.found_curves;
       scores.assigned_polylines += assigned[c];
+    }
+  }
+  return scores;
+}
+
+// ---------------------------------------------------------------------------
+// Chamfer and Hausdorff distances.
+
+/// The factor that scales a shape uniformly into the unit cube: 1 over the
+/// largest side of the axis-aligned bounding box of `points` (NaN if empty or flat).
+inline double unit_box_scale(const std::vector<Point_3>& points)
+{
+  if (points.empty()) return not_a_number;
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  const double side = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+  return side > 0 ? 1.0 / side : not_a_number;
+}
+
+/// Distances between detected and true curves, in the unit of `score_distances()`'s scale.
+struct Distance_scores
+{
+  double detected_to_truth = not_a_number; ///< mean over the detected samples of d(x, T)
+  double truth_to_detected = not_a_number; ///< mean over the true samples of d(y, D)
+  double chamfer = not_a_number;           ///< the mean of the two
+  double hausdorff = not_a_number;         ///< the largest d(x, T) or d(y, D)
+};
+
+/*!
+  Chamfer and Hausdorff distances between the samples of the detected curves
+  D and those of the true curves T, as the learning methods (PIE-NET, NerVE,
+  PI3DETR) report them: the curves sampled densely (every s / 4 at most by
+  `sample_polylines()`), every distance multiplied by `scale` (with
+  `unit_box_scale()` of the shape: the shape scaled uniformly so that its
+  bounding box fits the unit cube, its largest side 1), and with d(x, Y) the
+  distance from x to the nearest SAMPLE of Y (point to point, not to the
+  polyline):
+
+      Chamfer   = ( mean_{x in D} d(x, T) + mean_{y in T} d(y, D) ) / 2
+      Hausdorff = max( max_{x in D} d(x, T), max_{y in T} d(y, D) )
+
+  Only the samples in the scoring region count, as for the precision and the
+  recall (the reference sets are whole).  Some papers sum the two means
+  instead of averaging them: their Chamfer is twice this one.  Everything is
+  NaN when D or T has no counted sample.
+*/
+inline Distance_scores score_distances(const Sample_set& detected, const Sample_set& truth, double scale,
+                                       const Scoring_region& region = Scoring_region())
+{
+  Distance_scores scores;
+  auto counted = [&](const Point_3& p) { return !region || region(p); };
+  // Point sets without their curves: the distances are to the nearest sample.
+  const Sample_set d_points = sample_points(detected.points), t_points = sample_points(truth.points);
+  if (d_points.empty() || t_points.empty()) return scores;
+  const Nearest_sample to_truth(t_points), to_detected(d_points);
+  double largest = 0;
+  auto directed_mean = [&](const Sample_set& from, const Nearest_sample& to) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (const Point_3& p : from.points) {
+      if (!counted(p)) continue;
+      const double d = to(p).distance * scale;
+      sum += d;
+      largest = std::max(largest, d);
+      ++n;
+    }
+    return n ? sum / double(n) : not_a_number;
+  };
+  scores.detected_to_truth = directed_mean(d_points, to_truth);
+  scores.truth_to_detected = directed_mean(t_points, to_detected);
+  if (std::isnan(scores.detected_to_truth) || std::isnan(scores.truth_to_detected)) return Distance_scores();
+  scores.chamfer = 0.5 * (scores.detected_to_truth + scores.truth_to_detected);
+  scores.hausdorff = largest;
+  return scores;
+}
+
+// ---------------------------------------------------------------------------
+// Types of primitives: the pieces of the true curves, and fitted segments.
+
+/// The kind of a primitive curve: a line segment, a circular arc (or full
+/// circle), or anything else (a fitted B-spline).
+enum class Primitive_kind { LINE = 0, ARC = 1, SPLINE = 2 };
+
+inline const char* kind_name(Primitive_kind k)
+{
+  return k == Primitive_kind::LINE ? "line" : k == Primitive_kind::ARC ? "arc" : "spline";
+}
+
+/// A piece of a true curve: a run of its points, and whether it is a line or an arc.
+struct Primitive_piece
+{
+  Polyline points;
+  Primitive_kind kind = Primitive_kind::LINE;
+  /// The largest distance from its points to the segment between its ends
+  /// (infinite for a full circle): an arc closer than a fitting tolerance
+  /// to its chord is also a line at that tolerance.
+  double chord_deviation = 0;
+};
+
+namespace internal {
+
+inline double vector_length(const Kernel::Vector_3& v) { return std::sqrt(v.squared_length()); }
+
+// The circle through three points: false when they are (nearly) collinear.
+inline bool circle_through(const Point_3& a, const Point_3& b, const Point_3& c, Point_3& center,
+                           Kernel::Vector_3& normal, double& radius)
+{
+  const Kernel::Vector_3 ab = b - a, ac = c - a, n = CGAL::cross_product(ab, ac);
+  const double n2 = n.squared_length();
+  if (!(n2 > 1e-24 * ab.squared_length() * ac.squared_length())) return false;
+  // The center is a + (|ac|^2 (n x ab) + |ab|^2 (ac x n)) / (2 |n|^2).
+  center = a + (ac.squared_length() * CGAL::cross_product(n, ab) + ab.squared_length() * CGAL::cross_product(ac, n)) /
+                 (2 * n2);
+  normal = n / std::sqrt(n2);
+  radius = vector_length(a - center);
+  return std::isfinite(radius);
+}
+
+inline double distance_to_circle(const Point_3& p, const Point_3& center, const Kernel::Vector_3& normal,
+                                 double radius)
+{
+  const Kernel::Vector_3 v = p - center;
+  const double height = v * normal;
+  const double in_plane = vector_length(v - height * normal);
+  return std::sqrt((in_plane - radius) * (in_plane - radius) + height * height);
+}
+
+} // namespace internal
+
+/*!
+  Splits a curve (a true curve: its vertices exact to the precision of the
+  model) into pieces that are lines or circular arcs within `tolerance` (a
+  length: small, e.g. 1e-4 times the diagonal of the shape), by simple
+  geometry only, independently of `fit_parametric_curves()`:
+
+  1. The vertices are the points where the curve turns: a point that lies on
+     the segment between its neighbours (to a relative 1e-9) is dropped, which
+     undoes the densification of a polyline.
+  2. A closed curve whose vertices are all within `tolerance` of the circle
+     through three of them a third of the way apart is one arc (a full circle).
+  3. Otherwise, greedily from the first vertex: the longest run of vertices
+     within `tolerance` of the chord of its two ends (a line), and the
+     longest run of at least 4 vertices within `tolerance` of the circle
+     through its two ends and its vertex halfway along (an arc).  The longer
+     run is the piece (the line on a tie), and the next piece starts at its
+     last vertex.
+
+  A run of two vertices is always a line, so every piece is a line or an arc,
+  and a curve that is neither becomes a chain of short pieces.  The tessellated
+  arcs of a mesh are arcs: their vertices lie on the circle, their chords
+  inside it.  Each piece keeps all the points of the curve between its ends.
+*/
+inline std::vector<Primitive_piece> split_into_primitives(const Polyline& curve, double tolerance)
+{
+  std::vector<Primitive_piece> pieces;
+  if (curve.size() < 2) return pieces;
+  // 1. The vertices (indices into `curve`).
+  std::vector<std::size_t> v{0};
+  for (std::size_t k = 1; k + 1 < curve.size(); ++k) {
+    const Kernel::Vector_3 before = curve[k] - curve[v.back()], after = curve[k + 1] - curve[k];
+    const double lengths = internal::vector_length(before) * internal::vector_length(after);
+    const bool on_segment =
+      lengths == 0 || (internal::vector_length(CGAL::cross_product(before, after)) <= 1e-9 * lengths && before * after > 0);
+    if (!on_segment) v.push_back(k);
+  }
+  v.push_back(curve.size() - 1);
+  auto piece = [&](std::size_t from, std::size_t to, Primitive_kind kind) { // vertex positions
+    Primitive_piece p;
+    p.points.assign(curve.begin() + std::ptrdiff_t(v[from]), curve.begin() + std::ptrdiff_t(v[to]) + 1);
+    p.kind = kind;
+    if (p.points.front() == p.points.back()) {
+      p.chord_deviation = infinity;
+    } else {
+      const Kernel::Segment_3 chord(p.points.front(), p.points.back());
+      for (const Point_3& q : p.points)
+        p.chord_deviation = std::max(p.chord_deviation, std::sqrt(CGAL::squared_distance(q, chord)));
+    }
+    pieces.push_back(std::move(p));
+  };
+  auto on_circle = [&](std::size_t from, std::size_t to, const Point_3& a, const Point_3& b, const Point_3& c) {
+    Point_3 center;
+    Kernel::Vector_3 normal;
+    double radius;
+    if (!internal::circle_through(a, b, c, center, normal, radius)) return false;
+    for (std::size_t k = from; k <= to; ++k)
+      if (internal::distance_to_circle(curve[v[k]], center, normal, radius) > tolerance) return false;
+    return true;
+  };
+  const std::size_t n = v.size();
+  // 2. A closed curve that is a circle.
+  if (curve.front() == curve.back() && n >= 4 &&
+      on_circle(0, n - 1, curve[v[0]], curve[v[n / 3]], curve[v[(2 * n) / 3]])) {
+    piece(0, n - 1, Primitive_kind::ARC);
+    return pieces;
+  }
+  // The vertex halfway along the curve between vertices i and j.
+  std::vector<double> length(n, 0.0);
+  for (std::size_t k = 1; k < n; ++k) length[k] = length[k - 1] + internal::vector_length(curve[v[k]] - curve[v[k - 1]]);
+  auto middle = [&](std::size_t i, std::size_t j) {
+    const double half = 0.5 * (length[i] + length[j]);
+    std::size_t m = i + 1;
+    while (m + 1 < j && length[m] < half) ++m;
+    if (m > i + 1 && half - length[m - 1] < length[m] - half) --m;
+    return m;
+  };
+  auto on_chord = [&](std::size_t i, std::size_t j) {
+    const Kernel::Segment_3 chord(curve[v[i]], curve[v[j]]);
+    for (std::size_t k = i + 1; k < j; ++k)
+      if (std::sqrt(CGAL::squared_distance(curve[v[k]], chord)) > tolerance) return false;
+    return true;
+  };
+  // 3. Greedy lines and arcs.
+  for (std::size_t i = 0; i + 1 < n;) {
+    std::size_t line_end = i + 1;
+    while (line_end + 1 < n && on_chord(i, line_end + 1)) ++line_end;
+    std::size_t arc_end = i;
+    for (std::size_t j = n - 1; j >= i + 3 && j > line_end; --j)
+      if (curve[v[i]] != curve[v[j]] && on_circle(i, j, curve[v[i]], curve[v[middle(i, j)]], curve[v[j]])) {
+        arc_end = j;
+        break;
+      }
+    if (arc_end > line_end) {
+      piece(i, arc_end, Primitive_kind::ARC);
+      i = arc_end;
+    } else {
+      piece(i, line_end, Primitive_kind::LINE);
+      i = line_end;
+    }
+  }
+  return pieces;
+}
+
+/// How many fitted segments have the kind of the true piece they lie along.
+struct Typing_scores
+{
+  std::size_t segments = 0; ///< segments given
+  std::size_t counted = 0;  ///< with a true piece (the others are spurious)
+  std::size_t correct = 0;  ///< of those, of the kind of their piece
+  /// Of the counted, of the kind of their piece or, on an arc within the
+  /// `line_tolerance` of its chord, lines (at that tolerance the simpler type fits).
+  std::size_t correct_lenient = 0;
+  /// By the kind of the true piece (LINE, ARC): segments assigned, and of those correct.
+  std::array<std::size_t, 3> assigned{{0, 0, 0}}, right{{0, 0, 0}};
+  /// The share of the counted segments that are correct; NaN if none is counted.
+  double share() const { return counted ? double(correct) / double(counted) : not_a_number; }
+  double lenient_share() const { return counted ? double(correct_lenient) / double(counted) : not_a_number; }
+};
+
+/*!
+  Scores the kinds of fitted segments against the pieces of the truth
+  (`split_into_primitives()`).  Each segment is given by points along it (a
+  sampling at most s / 4 apart) and its kind.  Each of its points in the
+  scoring region within `max_distance` s of the truth votes for the piece of
+  the nearest true sample (the pieces sampled every s / 4); the segment is
+  assigned to the piece with most votes (ties: the lower index), and is
+  correct when its kind is the piece's.  A segment without votes is spurious
+  and not counted.  Every segment counts once, whatever its length.  The
+  lenient count also takes a line on an arc whose `chord_deviation` is at
+  most `line_tolerance` (a length; the fit's tolerance) for right: the arc
+  is a line at that tolerance, and the fitter picks the simplest type that
+  fits.  If `assignment` is given, it receives the piece of each segment
+  (`Sample_set::no_curve` for a spurious one).
+*/
+inline Typing_scores score_segment_types(const std::vector<Polyline>& segments, const std::vector<Primitive_kind>& kinds,
+                                         const std::vector<Primitive_piece>& truth, double s, double max_distance = 4.0,
+                                         const Scoring_region& region = Scoring_region(), double line_tolerance = 0,
+                                         std::vector<std::size_t>* assignment = nullptr)
+{
+  Typing_scores scores;
+  scores.segments = segments.size();
+  if (assignment) assignment->assign(segments.size(), Sample_set::no_curve);
+  std::vector<Polyline> pieces;
+  for (const Primitive_piece& p : truth) pieces.push_back(p.points);
+  const Sample_set truth_samples = sample_polylines(pieces, {}, s / 4);
+  const Nearest_sample nearest(truth_samples);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    std::map<std::size_t, std::size_t> votes;
+    for (const Point_3& p : segments[k]) {
+      if (region && !region(p)) continue;
+      const Nearest_sample::Result r = nearest(p);
+      if (r.index == Sample_set::no_curve || r.distance > max_distance * s) continue;
+      ++votes[truth_samples.curve[r.index]];
+    }
+    if (votes.empty()) continue;
+    std::size_t best = votes.begin()->first;
+    for (const auto& vote : votes)
+      if (vote.second > votes[best]) best = vote.first;
+    const std::size_t kind = std::size_t(truth[best].kind);
+    if (assignment) (*assignment)[k] = best;
+    ++scores.counted;
+    ++scores.assigned[kind];
+    if (k < kinds.size() && kinds[k] == truth[best].kind) {
+      ++scores.correct;
+      ++scores.correct_lenient;
+      ++scores.right[kind];
+    } else if (k < kinds.size() && kinds[k] == Primitive_kind::LINE && truth[best].kind == Primitive_kind::ARC &&
+               truth[best].chord_deviation <= line_tolerance) {
+      ++scores.correct_lenient;
     }
   }
   return scores;

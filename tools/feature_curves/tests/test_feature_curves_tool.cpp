@@ -1,6 +1,7 @@
 // Tests of the headers of the feature_curves tool that the end-to-end tests
-// see only from outside: the atomic output files, the writers, the point
-// phases, the progress bar, the picture, and the options of the outputs.
+// see only from outside: the atomic output files, the writers (the JSON of
+// the parametric curves read back by a small JSON reader), the point phases,
+// the progress bar, the picture, and the options of the outputs and of the fit.
 #include "Input.h"
 #include "Options.h"
 #include "Output.h"
@@ -11,13 +12,19 @@
 
 #include <sys/stat.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -349,6 +356,353 @@ TEST(Json, NumbersRoundTrip)
   }
 }
 
+// ---------------------------------------------------------------- parametric curves
+
+// A minimal JSON reader for the tests: the whole grammar of RFC 8259 but
+// \u escapes beyond ASCII; numbers keep their text.  Throws std::runtime_error
+// with the offset of the first error.
+struct Json
+{
+  enum Kind { NUL, BOOLEAN, NUMBER, STRING, ARRAY, OBJECT } kind = NUL;
+  bool boolean = false;
+  double number = 0;
+  std::string text; // a string's value, or a number as written
+  std::vector<Json> items;
+  std::vector<std::pair<std::string, Json>> members; // in order
+
+  bool has(const std::string& key) const
+  {
+    for (const auto& m : members)
+      if (m.first == key) return true;
+    return false;
+  }
+  const Json& operator[](const std::string& key) const
+  {
+    for (const auto& m : members)
+      if (m.first == key) return m.second;
+    throw std::runtime_error("no member '" + key + "'");
+  }
+  const Json& operator[](std::size_t i) const { return items.at(i); }
+  std::size_t size() const { return kind == ARRAY ? items.size() : members.size(); }
+};
+
+class Json_reader
+{
+public:
+  static Json parse(const std::string& text)
+  {
+    Json_reader r(text);
+    Json value = r.value();
+    r.space();
+    if (r.m_i != text.size()) r.fail("trailing characters");
+    return value;
+  }
+
+private:
+  explicit Json_reader(const std::string& text) : m_s(text) {}
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    throw std::runtime_error("JSON, offset " + std::to_string(m_i) + ": " + what);
+  }
+  void space()
+  {
+    while (m_i < m_s.size() && (m_s[m_i] == ' ' || m_s[m_i] == '\n' || m_s[m_i] == '\r' || m_s[m_i] == '\t')) ++m_i;
+  }
+  bool eat(char c)
+  {
+    space();
+    if (m_i < m_s.size() && m_s[m_i] == c) {
+      ++m_i;
+      return true;
+    }
+    return false;
+  }
+  void expect(char c)
+  {
+    if (!eat(c)) fail(std::string("expected '") + c + "'");
+  }
+  bool word(const char* w)
+  {
+    const std::size_t n = std::strlen(w);
+    if (m_s.compare(m_i, n, w) != 0) return false;
+    m_i += n;
+    return true;
+  }
+  std::string string()
+  {
+    expect('"');
+    std::string out;
+    for (;;) {
+      if (m_i >= m_s.size()) fail("unterminated string");
+      const char c = m_s[m_i++];
+      if (c == '"') return out;
+      if (static_cast<unsigned char>(c) < 0x20) fail("control character in a string");
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      if (m_i >= m_s.size()) fail("unterminated escape");
+      const char e = m_s[m_i++];
+      switch (e) {
+      case '"': out += '"'; break;
+      case '\\': out += '\\'; break;
+      case '/': out += '/'; break;
+      case 'b': out += '\b'; break;
+      case 'f': out += '\f'; break;
+      case 'n': out += '\n'; break;
+      case 'r': out += '\r'; break;
+      case 't': out += '\t'; break;
+      case 'u': {
+        if (m_i + 4 > m_s.size()) fail("short \\u escape");
+        const long code = std::strtol(m_s.substr(m_i, 4).c_str(), nullptr, 16);
+        if (code > 0x7f) fail("\\u escape beyond ASCII");
+        out += char(code);
+        m_i += 4;
+        break;
+      }
+      default: fail("bad escape");
+      }
+    }
+  }
+  Json value()
+  {
+    space();
+    if (m_i >= m_s.size()) fail("expected a value");
+    Json v;
+    const char c = m_s[m_i];
+    if (c == '{') {
+      v.kind = Json::OBJECT;
+      ++m_i;
+      if (eat('}')) return v;
+      do {
+        space();
+        std::string key = string();
+        expect(':');
+        v.members.emplace_back(std::move(key), value());
+      } while (eat(','));
+      expect('}');
+    } else if (c == '[') {
+      v.kind = Json::ARRAY;
+      ++m_i;
+      if (eat(']')) return v;
+      do v.items.push_back(value());
+      while (eat(','));
+      expect(']');
+    } else if (c == '"') {
+      v.kind = Json::STRING;
+      v.text = string();
+    } else if (word("true") || word("false")) {
+      v.kind = Json::BOOLEAN;
+      v.boolean = m_s[m_i - 1] == 'e' && m_s[m_i - 2] == 'u';
+    } else if (word("null")) {
+      v.kind = Json::NUL;
+    } else {
+      // -? (0 | [1-9][0-9]*) (. [0-9]+)? ([eE] [+-]? [0-9]+)?
+      const std::size_t begin = m_i;
+      auto digits = [&] {
+        const std::size_t start = m_i;
+        while (m_i < m_s.size() && std::isdigit(static_cast<unsigned char>(m_s[m_i]))) ++m_i;
+        if (m_i == start) fail("expected a digit");
+      };
+      if (m_s[m_i] == '-') ++m_i;
+      if (m_i < m_s.size() && m_s[m_i] == '0') ++m_i;
+      else digits();
+      if (m_i < m_s.size() && m_s[m_i] == '.') {
+        ++m_i;
+        digits();
+      }
+      if (m_i < m_s.size() && (m_s[m_i] == 'e' || m_s[m_i] == 'E')) {
+        ++m_i;
+        if (m_i < m_s.size() && (m_s[m_i] == '+' || m_s[m_i] == '-')) ++m_i;
+        digits();
+      }
+      v.kind = Json::NUMBER;
+      v.text = m_s.substr(begin, m_i - begin);
+      v.number = std::strtod(v.text.c_str(), nullptr);
+    }
+    return v;
+  }
+
+  const std::string& m_s;
+  std::size_t m_i = 0;
+};
+
+TEST(ParametricJson, TheReaderReadsAndRefuses)
+{
+  const Json j = Json_reader::parse(" {\"a\": [1, -2.5e-3, true, false, null], \"b\": {\"c\": \"x\\\"\\u0041\"}} ");
+  EXPECT_EQ(j["a"].size(), 5u);
+  EXPECT_EQ(j["a"][1].number, -2.5e-3);
+  EXPECT_EQ(j["a"][1].text, "-2.5e-3");
+  EXPECT_TRUE(j["a"][2].boolean);
+  EXPECT_FALSE(j["a"][3].boolean);
+  EXPECT_EQ(j["a"][4].kind, Json::NUL);
+  EXPECT_EQ(j["b"]["c"].text, "x\"A");
+  for (const char* bad : {"", "{", "[1,]", "{\"a\" 1}", "01", "1.", "-", "tru", "\"a", "[1] 2", "{\"a\": nan}"})
+    EXPECT_THROW(Json_reader::parse(bad), std::runtime_error) << bad;
+}
+
+typedef fc::Parametric_segment<Kernel> Parametric_segment;
+
+// Clean polylines about `s` apart: a line and a quarter arc meeting at
+// (1, 0, 0), a helix with free ends, a closed circle.
+fc::Feature_curve_network<Kernel> four_curves(double s)
+{
+  const double pi = 3.14159265358979323846;
+  fc::Feature_curve_network<Kernel> n;
+  std::vector<Point_3> line, arc, helix, circle;
+  for (int i = 0; i <= 20; ++i) line.emplace_back(i / 20.0, 0.0, 0.0);
+  for (int i = 0; i <= 25; ++i) {
+    const double a = -pi / 2 + (pi / 2) * i / 25.0;
+    arc.emplace_back(1.0 + 0.8 * std::cos(a), 0.8 + 0.8 * std::sin(a), 0.0);
+  }
+  arc.front() = line.back();
+  const std::size_t parts = std::size_t(std::ceil(2.5 * pi * std::sqrt(0.25 + 0.0225) / s));
+  for (std::size_t i = 0; i <= parts; ++i) {
+    const double t = 2.5 * pi * double(i) / double(parts);
+    helix.emplace_back(0.5 * std::cos(t), 3.0 + 0.5 * std::sin(t), 0.15 * t);
+  }
+  for (int i = 0; i < 63; ++i) circle.emplace_back(0.5 * std::cos(2 * pi * i / 63.0), 0.5 * std::sin(2 * pi * i / 63.0), -2.0);
+  circle.push_back(circle.front());
+  n.polylines = {line, arc, helix, circle};
+  n.types = {fc::Feature_type::RIDGE, fc::Feature_type::VALLEY, fc::Feature_type::RIDGE, fc::Feature_type::VALLEY};
+  return n;
+}
+
+// The number of significant digits of a number as written ("0.0012" has 2).
+std::size_t significant_digits(const std::string& number)
+{
+  std::string mantissa = number.substr(0, number.find_first_of("eE"));
+  std::string digits;
+  for (char c : mantissa)
+    if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
+  const std::size_t first = digits.find_first_not_of('0');
+  return first == std::string::npos ? 0 : digits.size() - first;
+}
+
+void expect_triple(const Json& j, const Point_3& p)
+{
+  ASSERT_EQ(j.kind, Json::ARRAY);
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0].number, p.x());
+  EXPECT_EQ(j[1].number, p.y());
+  EXPECT_EQ(j[2].number, p.z());
+}
+
+// The JSON of --parametric, read back: the schema of doc/Feature_curves/tool.md,
+// each type with its members only, every number exactly the double it stands
+// for in at most 17 significant digits (and 17 for those that need them),
+// free ends null, ends at a junction written as the junction's point.
+TEST(ParametricJson, EveryTypeWrittenAndReadBack)
+{
+  const double s = 0.05; // not a binary fraction: needs 17 digits
+  const Parametric_network net = fc::fit_parametric_curves(four_curves(s), s);
+  std::map<std::string, std::size_t> types;
+  for (const Parametric_segment& seg : net.segments) ++types[parametric_type_name(seg)];
+  ASSERT_EQ(types["line"], 1u);
+  ASSERT_EQ(types["arc"], 1u);
+  ASSERT_EQ(types["bspline"], 1u);
+  ASSERT_EQ(types["circle"], 1u);
+  ASSERT_EQ(net.junctions.size(), 1u);
+
+  std::ostringstream os;
+  write_parametric_json(os, net);
+  const std::string text = os.str();
+  const Json j = Json_reader::parse(text);
+  ASSERT_EQ(j.kind, Json::OBJECT);
+  std::vector<std::string> keys;
+  for (const auto& m : j.members) keys.push_back(m.first);
+  EXPECT_EQ(keys, (std::vector<std::string>{"version", "average_spacing", "tolerance", "junctions", "segments"}));
+  EXPECT_EQ(j["version"].text, "1");
+  EXPECT_EQ(j["average_spacing"].number, s);
+  EXPECT_EQ(j["average_spacing"].text, "0.050000000000000003");
+  EXPECT_EQ(j["tolerance"].number, double(net.tolerance));
+
+  ASSERT_EQ(j["junctions"].size(), 1u);
+  EXPECT_EQ(j["junctions"][0]["id"].text, "0");
+  expect_triple(j["junctions"][0]["point"], net.junctions[0]);
+  EXPECT_EQ(j["junctions"][0]["degree"].text, "2");
+
+  ASSERT_EQ(j["segments"].size(), net.size());
+  for (std::size_t k = 0; k < net.size(); ++k) {
+    const Parametric_segment& seg = net.segments[k];
+    const Json& js = j["segments"][k];
+    const std::string type = parametric_type_name(seg);
+    SCOPED_TRACE(type);
+    EXPECT_EQ(js["type"].text, type);
+    EXPECT_EQ(js["feature"].text, seg.feature_type == fc::Feature_type::RIDGE ? "ridge" : "valley");
+    EXPECT_EQ(js["polyline"].number, double(seg.polyline));
+    expect_triple(js["source"], seg.source);
+    expect_triple(js["target"], seg.target);
+    for (const char* end : {"source_junction", "target_junction"}) {
+      const std::size_t id = std::string(end) == "source_junction" ? seg.source_junction : seg.target_junction;
+      if (id == Parametric_segment::no_junction) {
+        EXPECT_EQ(js[end].kind, Json::NUL) << end;
+      } else {
+        ASSERT_EQ(js[end].kind, Json::NUMBER) << end;
+        EXPECT_EQ(js[end].number, double(id));
+        // Written as the junction's point, character for character.
+        const Json& point = js[std::string(end) == "source_junction" ? "source" : "target"];
+        const Json& junction = j["junctions"][id]["point"];
+        for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(point[c].text, junction[c].text);
+      }
+    }
+    EXPECT_EQ(js["fitting_error"].number, double(seg.fitting_error));
+    const bool arc = type == "arc" || type == "circle", spline = type == "bspline";
+    for (const char* member : {"center", "normal", "radius", "angle"}) EXPECT_EQ(js.has(member), arc) << member;
+    for (const char* member : {"degree", "control_points", "knots"}) EXPECT_EQ(js.has(member), spline) << member;
+    EXPECT_EQ(js.size(), 8u + (arc ? 4u : 0u) + (spline ? 3u : 0u));
+    if (arc) {
+      expect_triple(js["center"], seg.center);
+      const Json& n = js["normal"];
+      EXPECT_EQ(n[0].number, seg.normal.x());
+      EXPECT_EQ(n[1].number, seg.normal.y());
+      EXPECT_EQ(n[2].number, seg.normal.z());
+      EXPECT_EQ(js["radius"].number, double(seg.radius));
+      EXPECT_EQ(js["angle"].number, double(seg.angle));
+    }
+    if (type == "circle") {
+      EXPECT_EQ(js["angle"].number, 2 * 3.14159265358979323846);
+      EXPECT_EQ(js["source_junction"].kind, Json::NUL);
+    }
+    if (spline) {
+      EXPECT_EQ(js["degree"].text, "3");
+      ASSERT_EQ(js["control_points"].size(), seg.control_points.size());
+      for (std::size_t i = 0; i < seg.control_points.size(); ++i)
+        expect_triple(js["control_points"][i], seg.control_points[i]);
+      ASSERT_EQ(js["knots"].size(), seg.knots.size());
+      EXPECT_EQ(js["knots"].size(), seg.control_points.size() + 4);
+      for (std::size_t i = 0; i < seg.knots.size(); ++i) EXPECT_EQ(js["knots"][i].number, double(seg.knots[i]));
+    }
+  }
+  // Every number in at most 17 significant digits; those that need them in 17.
+  std::size_t numbers = 0, with_17 = 0;
+  std::function<void(const Json&)> visit = [&](const Json& v) {
+    if (v.kind == Json::NUMBER) {
+      ++numbers;
+      const std::size_t d = significant_digits(v.text);
+      EXPECT_LE(d, 17u) << v.text;
+      with_17 += d == 17;
+      char shortest[64];
+      std::snprintf(shortest, sizeof(shortest), "%.17g", v.number);
+      EXPECT_EQ(v.text, std::string(shortest)); // exactly %.17g
+    }
+    for (const Json& item : v.items) visit(item);
+    for (const auto& m : v.members) visit(m.second);
+  };
+  visit(j);
+  EXPECT_GT(numbers, 60u);
+  EXPECT_GE(with_17, 20u); // the coordinates of the fitted points, not shortened
+
+  // An empty network: no junction, no segment.
+  std::ostringstream empty;
+  write_parametric_json(empty, Parametric_network());
+  const Json e = Json_reader::parse(empty.str());
+  EXPECT_EQ(e["junctions"].size(), 0u);
+  EXPECT_EQ(e["segments"].size(), 0u);
+  EXPECT_EQ(empty.str().back(), '\n');
+}
+
 // ---------------------------------------------------------------- progress bar
 
 TEST(ProgressBar, Text)
@@ -547,6 +901,102 @@ TEST(ToolOptions, Errors)
   }
 }
 
+TEST(ToolOptions, Parametric)
+{
+  const Options o = parse({"in.xyz", "--parametric", "p.json", "--parametric-polylines=p.polylines.txt",
+                           "--fitting-tolerance", "1.5", "--corner-angle=30"});
+  EXPECT_EQ(o.parametric_output, "p.json");
+  EXPECT_EQ(o.parametric_polylines_output, "p.polylines.txt");
+  EXPECT_EQ(o.fitting.fitting_tolerance, 1.5);
+  EXPECT_EQ(o.fitting.corner_angle, 30.0);
+  EXPECT_TRUE(o.fits_parametric_curves());
+  EXPECT_NO_THROW(check_complete(o)); // the parametric outputs suffice
+  const auto files = o.output_files();
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].first, std::string("--parametric"));
+  EXPECT_EQ(files[1].first, std::string("--parametric-polylines"));
+  EXPECT_FALSE(parse({"in.xyz", "-o", "a"}).fits_parametric_curves());
+  EXPECT_FALSE(parse({"in.xyz", "-o", "a"}).fitting.fitting_tolerance);
+  EXPECT_TRUE(parse({"in.xyz", "--parametric-polylines", "a"}).fits_parametric_curves());
+  EXPECT_EQ(parse({"--corner-angle", "179.5", "--corner-angle", "0.5"}).fitting.corner_angle, 0.5);
+  EXPECT_EQ(parse({"--fitting-tolerance", "1e-3"}).fitting.fitting_tolerance, 1e-3);
+  // The summary is still written last.
+  EXPECT_EQ(parse({"in.xyz", "--json", "s.json", "--parametric", "p.json"}).output_files().back().first,
+            std::string("--json"));
+
+  auto error = [](const std::vector<std::string>& arguments) {
+    return usage_error([&] { check_complete(parse(arguments)); });
+  };
+  const std::string tolerance_range = "out of range (expected a positive number of average spacings)";
+  const std::string angle_range = "out of range (expected an angle in degrees, in (0, 180))";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "0"}, "option --fitting-tolerance: '0' is " + tolerance_range},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "-0.5"}, "'-0.5' is " + tolerance_range},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "-0"}, "'-0' is " + tolerance_range},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "inf"}, "'inf' is not finite"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "1e400"}, "'1e400' is out of range"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "two"}, "'two' is not a number"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance="}, "option --fitting-tolerance: missing value"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance"}, "option --fitting-tolerance needs a value"},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "0"}, "option --corner-angle: '0' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "180"}, "'180' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "270"}, "'270' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "-45"}, "'-45' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "nan"}, "'nan' is not finite"},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "45deg"}, "'45deg' is not a number"},
+    {{"in.xyz", "--parametric", ""}, "option --parametric needs a file name"},
+    {{"in.xyz", "--parametric-polylines="}, "option --parametric-polylines needs a file name"},
+    {{"in.xyz", "-o", "a", "--fitting-tolerance", "2"}, "need --parametric FILE.json or --parametric-polylines FILE"},
+    {{"in.xyz", "-o", "a", "--corner-angle", "30"}, "need --parametric FILE.json or --parametric-polylines FILE"},
+    {{"in.xyz", "--parametric", "a", "--parametric-polylines", "a"},
+     "options --parametric and --parametric-polylines name the same file 'a'"},
+    {{"in.xyz", "-o", "a", "--parametric", "a"}, "options -o and --parametric name the same file 'a'"},
+  };
+  for (const auto& c : cases) {
+    std::string shown;
+    for (const std::string& a : c.first) shown += a + " ";
+    SCOPED_TRACE(shown);
+    const std::string message = error(c.first);
+    EXPECT_NE(message.find(c.second), std::string::npos) << message;
+  }
+}
+
+// The defaults that --help prints are those of fit_parametric_curves().
+TEST(ToolOptions, FittingDefaultsAgreeWithTheLibrary)
+{
+  namespace fcp = CGAL::Feature_curves::parameters;
+  const double s = 0.05;
+  // Polylines that turn once by 30, 44, 46 and 60 degrees: the corner angle decides which are split.
+  fc::Feature_curve_network<Kernel> bent;
+  const double pi = 3.14159265358979323846;
+  for (double turn : {30.0, 44.0, 46.0, 60.0}) {
+    std::vector<Point_3> p;
+    const double z = turn; // one plane per polyline, far apart
+    for (int i = 0; i <= 30; ++i) p.emplace_back(i * s, 0.0, z);
+    const double a = turn * pi / 180;
+    for (int i = 1; i <= 30; ++i) p.emplace_back(30 * s + i * s * std::cos(a), i * s * std::sin(a), z);
+    bent.polylines.push_back(p);
+    bent.types.push_back(fc::Feature_type::RIDGE);
+  }
+  const Parametric_network by_default = fc::fit_parametric_curves(bent, s);
+  const Parametric_network given = fc::fit_parametric_curves(
+    bent, s,
+    fcp::combine(fcp::fitting_tolerance(Fitting_defaults::fitting_tolerance), fcp::corner_angle(Fitting_defaults::corner_angle)));
+  EXPECT_EQ(double(by_default.tolerance), Fitting_defaults::fitting_tolerance * s);
+  EXPECT_EQ(double(given.tolerance), double(by_default.tolerance));
+  ASSERT_EQ(given.size(), by_default.size());
+  for (std::size_t k = 0; k < given.size(); ++k) {
+    EXPECT_EQ(given.segments[k].type, by_default.segments[k].type);
+    EXPECT_EQ(given.segments[k].source, by_default.segments[k].source);
+    EXPECT_EQ(given.segments[k].target, by_default.segments[k].target);
+  }
+  // And the corner angle matters here: a smaller one splits more polylines.
+  const Parametric_network finer = fc::fit_parametric_curves(bent, s, fcp::corner_angle(20.0));
+  std::cout << "[ measured ] bent polylines: " << by_default.size() << " segments at the default corner angle, "
+            << finer.size() << " at 20 degrees\n";
+  EXPECT_GT(finer.size(), by_default.size());
+}
+
 TEST(ToolOptions, HelpListsEveryToolOption)
 {
   const std::string help = help_text("feature_curves");
@@ -557,7 +1007,9 @@ TEST(ToolOptions, HelpListsEveryToolOption)
                              "--view AZ,EL", "--up-axis AXIS", "--render-size W[xH]", "--render-points MODE",
                              "--render-curves WHAT", "--render-curve-types FILE", "--progress WHEN", "-q, --quiet",
                              "--version", "default: 800x800", "default: auto", "default: z", "default: plain",
-                             "default: detected", "default: 30,20 and 210,20"})
+                             "default: detected", "default: 30,20 and 210,20", "--parametric FILE",
+                             "--parametric-polylines FILE", "--fitting-tolerance S", "--corner-angle DEG",
+                             "default: 2; fitting_tolerance", "default: 45; corner_angle"})
     EXPECT_NE(flat.find(option), std::string::npos) << option;
   EXPECT_NE(help.find("\n  130  interrupted"), std::string::npos);
 }
