@@ -529,6 +529,8 @@ TEST(FitParametricCurvesCorners, ClosedSquareOpensAtItsFourCorners)
 // A closed noisy ellipse (semi-axes 1.5 and 0.75) has no corner and is no
 // circle: it opens at its first vertex and at the vertex farthest from it, into
 // two segments that are no lines, meeting at two junctions of degree 2 (bitwise).
+// The tolerance is 1 s: at the default 2 s a half fits an arc 1.99 s off, at
+// the edge, and its type changed from g++ to clang.
 TEST(FitParametricCurvesCorners, ClosedEllipseOpensInTwo)
 {
   Polyline p;
@@ -539,7 +541,7 @@ TEST(FitParametricCurvesCorners, ClosedEllipseOpensInTwo)
   }
   p = noisy(p, 11);
   p.push_back(p.front());
-  const Parametric_network net = fit({p});
+  const Parametric_network net = FC::fit_parametric_curves(make_network({p}), s, FP::fitting_tolerance(1.0));
   ASSERT_EQ(net.size(), 2u);
   ASSERT_EQ(net.junctions.size(), 2u);
   for (std::size_t j = 0; j < 2; ++j) EXPECT_EQ(net.degree(j), 2u);
