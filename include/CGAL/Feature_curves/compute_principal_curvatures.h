@@ -194,6 +194,8 @@ template <class GeomTraits>
 double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
                       const Neighbor_graph<GeomTraits>& graph, std::size_t k)
 {
+  // With six points or fewer the quadric interpolates: nothing measures noise.
+  if (k <= 6) return 0;
   Fit_settings quadric;
   const std::size_t step = std::max<std::size_t>(1, points.size() / 4000);
   std::vector<double> residuals;
@@ -202,8 +204,7 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
     fit_jet_at(i, points, graph, k, quadric, &r);
     if (r >= 0) residuals.push_back(r);
   }
-  // With six points or fewer the quadric interpolates: nothing measures noise.
-  if (residuals.empty() || k <= 6) return 0;
+  if (residuals.empty()) return 0;
   std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
   return residuals[residuals.size() / 2] * std::sqrt(double(k) / double(k - 6));
 }
