@@ -86,6 +86,17 @@ file(WRITE ${data}/short_line.ply "${ply_header}0 0 0\n1 0\n0 1 0\n1 1 1\n")
 file(WRITE ${data}/truncated.ply "${ply_header}0 0 0\n1 0 0\n")
 file(WRITE ${data}/not_ply.ply "plx\nformat ascii 1.0\n")
 file(WRITE ${data}/no_xyz.ply "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\nend_header\n0 0\n")
+# CGAL's reader asserted on coordinates of mixed types (found by fuzz_point_readers)
+file(WRITE ${data}/mixed_types.ply "ply\nformat ascii 1.0\nelement vertex 1\nproperty uchar x\nproperty float y\n"
+     "property float z\nend_header\n1 2 3\n")
+file(WRITE ${data}/mixed_normals.ply "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+     "property float z\nproperty double nx\nproperty double ny\nproperty double nz\nend_header\n1 2 3 0 0 1\n")
+file(WRITE ${data}/huge_faces.ply "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+     "property float z\nelement face 99999999999999\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n")
+file(WRITE ${data}/twice_vertex.ply "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+     "property float z\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+file(WRITE ${data}/twice_x.ply "ply\nformat ascii 1.0\nelement vertex 1\nproperty uchar x\nproperty float x\n"
+     "property float y\nproperty float z\nend_header\n1 2 3 4\n")
 file(WRITE ${data}/truncated_binary.ply "ply\nformat binary_little_endian 1.0\nelement vertex 40\nproperty double x\n"
      "property double y\nproperty double z\nend_header\nabc")
 file(WRITE ${data}/bad_face.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")
@@ -218,6 +229,16 @@ feature_curves_cli_test(ply_not_ply 2 "'not_ply.ply', line 1: not a PLY file"
   ARGS not_ply.ply -o ${out}/x.polylines.txt)
 feature_curves_cli_test(ply_no_z 2 "'no_xyz.ply': the vertices of the PLY file have no property z"
   ARGS no_xyz.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_mixed_coordinate_types 2 "vertex property x has type 'uchar'; x, y, z must all be float or all be double"
+  ARGS mixed_types.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_mixed_normal_types 2 "vertex property nx has type 'double'; x, y, z, nx, ny and nz must all be float"
+  ARGS mixed_normals.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_huge_face_count 2 "'huge_faces.ply': the header declares 99999999999999 items of element 'face' \\(at least 100000000000002 bytes\\) but the file holds 6 bytes"
+  ARGS huge_faces.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_element_twice 2 "'twice_vertex.ply', line 7: element 'vertex' appears twice"
+  ARGS twice_vertex.ply -o ${out}/x.polylines.txt)
+feature_curves_cli_test(ply_property_twice 2 "'twice_x.ply', line 5: property 'x' appears twice in element 'vertex'"
+  ARGS twice_x.ply -o ${out}/x.polylines.txt)
 feature_curves_cli_test(ply_truncated_binary 2 "declares 40 vertices \\(960 bytes\\) but the file holds 3 bytes"
   ARGS truncated_binary.ply -o ${out}/x.polylines.txt)
 feature_curves_cli_test(ply_extra_properties 0 "${count} points.*with normals"

@@ -235,9 +235,37 @@ std::string quietly(Read&& read)
 
 } // namespace input_detail
 
+// CGAL's reader takes x, y, z (and nx, ny, nz when all three exist) as one
+// floating type, chosen from the coordinates, and asserts when one of them
+// has another type; say so before it gets there.
+inline void check_ply_coordinate_types(const std::vector<std::string>& properties,
+                                       const std::vector<std::string>& types, const std::string& name)
+{
+  auto type_of = [&](const char* property) -> std::string {
+    const auto found = std::find(properties.begin(), properties.end(), property);
+    return found == properties.end() ? std::string() : types[std::size_t(found - properties.begin())];
+  };
+  auto family = [](const std::string& type) -> std::string {
+    if (type == "float" || type == "float32") return "float";
+    if (type == "double" || type == "float64") return "double";
+    return type;
+  };
+  std::vector<const char*> used = {"x", "y", "z"};
+  if (!type_of("nx").empty() && !type_of("ny").empty() && !type_of("nz").empty())
+    used.insert(used.end(), {"nx", "ny", "nz"});
+  const std::string expected = family(type_of("x"));
+  for (const char* property : used) {
+    const std::string type = family(type_of(property));
+    if ((type != "float" && type != "double") || type != expected)
+      throw Input_error("'" + name + "': vertex property " + property + " has type '" + type_of(property) +
+                        "'; x, y, z" + (used.size() > 3 ? ", nx, ny and nz" : "") +
+                        " must all be float or all be double");
+  }
+}
+
 /// Checks what CGAL's PLY reader checks silently or reports without the
 /// place: the header (magic, format, elements, properties, `end_header`), a
-/// vertex element with x, y and z, and, when the vertices come first (the
+/// vertex element with x, y and z of one floating type, and, when the vertices come first (the
 /// usual case), their data: in ASCII every vertex line, its number of values
 /// and that they are numbers; in binary the size of the data.
 /// \throws Input_error naming `name` and, where it makes sense, the line.
@@ -249,7 +277,9 @@ inline void check_ply(std::istream& is, const std::string& name)
     std::string name;
     unsigned long long count = 0;
     std::vector<std::string> properties;
+    std::vector<std::string> types; // "list" for a list property
     std::size_t record_size = 0; // bytes per item in binary, 0 with a list property
+    std::size_t least_binary_size = 0; // bytes per item in binary, lists empty
   };
   std::vector<Element> elements;
   std::string line, format;
@@ -273,6 +303,7 @@ inline void check_ply(std::istream& is, const std::string& name)
     if (keyword == "end_header") {
       ended = true;
     } else if (keyword == "format") {
+      if (!format.empty()) fail("a second format line");
       tokens.next(word);
       format = std::string(word);
       if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
@@ -280,9 +311,12 @@ inline void check_ply(std::istream& is, const std::string& name)
     } else if (keyword == "element") {
       Element e;
       std::string_view count;
-      if (!tokens.next(word) || !tokens.next(count) || io::parse_integer(count, e.count) != io::Number_status::OK)
+      if (!tokens.next(word) || !tokens.next(count) || io::parse_integer(count, e.count) != io::Number_status::OK ||
+          tokens.count_remaining() != 0)
         fail("expected 'element NAME COUNT'");
       e.name = std::string(word);
+      for (const Element& before : elements)
+        if (before.name == e.name) fail("element '" + e.name + "' appears twice");
       elements.push_back(e);
     } else if (keyword == "property") {
       if (elements.empty()) fail("a property before any element");
@@ -292,14 +326,21 @@ inline void check_ply(std::istream& is, const std::string& name)
       if (type == "list") {
         std::string_view count_type, item_type;
         if (!tokens.next(count_type) || !tokens.next(item_type) || !tokens.next(property) ||
-            !input_detail::ply_type_size(count_type) || !input_detail::ply_type_size(item_type))
+            !input_detail::ply_type_size(count_type) || !input_detail::ply_type_size(item_type) ||
+            tokens.count_remaining() != 0)
           fail("expected 'property list COUNT_TYPE ITEM_TYPE NAME'");
         e.record_size = std::numeric_limits<std::size_t>::max(); // variable
+        e.least_binary_size += input_detail::ply_type_size(count_type);
+        e.types.emplace_back("list");
       } else {
         if (!input_detail::ply_type_size(type)) fail("unknown property type '" + std::string(type) + "'");
-        if (!tokens.next(property)) fail("expected 'property TYPE NAME'");
+        if (!tokens.next(property) || tokens.count_remaining() != 0) fail("expected 'property TYPE NAME'");
+        e.least_binary_size += input_detail::ply_type_size(type);
         if (e.record_size != std::numeric_limits<std::size_t>::max()) e.record_size += input_detail::ply_type_size(type);
+        e.types.emplace_back(type);
       }
+      if (std::find(e.properties.begin(), e.properties.end(), property) != e.properties.end())
+        fail("property '" + std::string(property) + "' appears twice in element '" + e.name + "'");
       e.properties.emplace_back(property);
     } else {
       fail("unknown header line '" + std::string(keyword) + "'");
@@ -312,19 +353,38 @@ inline void check_ply(std::istream& is, const std::string& name)
   for (const char* coordinate : {"x", "y", "z"})
     if (std::find(vertex->properties.begin(), vertex->properties.end(), coordinate) == vertex->properties.end())
       throw Input_error("'" + name + "': the vertices of the PLY file have no property " + coordinate);
-  if (vertex != elements.begin() || vertex->record_size == std::numeric_limits<std::size_t>::max()) return;
+  check_ply_coordinate_types(vertex->properties, vertex->types, name);
+
+  // Every element's items need some bytes (in ASCII at least a character per
+  // value): a count the file cannot hold is refused before
+  // CGAL's reader reserves memory for it, or loops over it.
+  const std::streampos start = is.tellg();
+  is.seekg(0, std::ios::end);
+  const unsigned long long size = (unsigned long long)(std::max<std::streamoff>(0, is.tellg() - start));
+  is.seekg(start);
+  unsigned long long needed = 0;
+  for (const Element& e : elements) {
+    if (e.count == 0) continue;
+    if (e.properties.empty())
+      throw Input_error("'" + name + "': element '" + e.name + "' declares " + std::to_string(e.count) +
+                        " items but no property");
+    const unsigned long long item = format == "ascii" ? e.properties.size() : e.least_binary_size;
+    if (e.count > (size - std::min(size, needed)) / item) {
+      const std::string what = e.name == "vertex" ? " vertices" : " items of element '" + e.name + "'";
+      const std::string bytes = e.count > std::numeric_limits<unsigned long long>::max() / item
+                                  ? std::string("more than 2^64")
+                                  : std::to_string(needed + e.count * item);
+      throw Input_error("'" + name + "': the header declares " + std::to_string(e.count) + what + " (" +
+                        (format == "ascii" || e.record_size != e.least_binary_size ? "at least " : "") + bytes +
+                        " bytes) but the file holds " + std::to_string(size) + " bytes of data (truncated?)");
+    }
+    needed += e.count * item;
+  }
+  if (vertex != elements.begin() || vertex->record_size == std::numeric_limits<std::size_t>::max() ||
+      format != "ascii")
+    return;
 
   const std::string declared = "the header declares " + std::to_string(vertex->count) + " vertices";
-  if (format != "ascii") {
-    const std::streampos start = is.tellg();
-    is.seekg(0, std::ios::end);
-    const std::streamoff size = is.tellg() - start;
-    const unsigned long long needed = vertex->count * vertex->record_size;
-    if (size >= 0 && (unsigned long long)(size) < needed)
-      throw Input_error("'" + name + "': " + declared + " (" + std::to_string(needed) +
-                        " bytes) but the file holds " + std::to_string(size) + " bytes of data (truncated?)");
-    return;
-  }
   const std::size_t columns = vertex->properties.size();
   for (unsigned long long v = 0; v < vertex->count; ++v) {
     if (!std::getline(is, line))
@@ -349,6 +409,33 @@ inline void check_ply(std::istream& is, const std::string& name)
     if (found != columns)
       fail("vertex " + std::to_string(v + 1) + ": expected " + std::to_string(columns) + " values, found " +
            std::to_string(found));
+  }
+}
+
+// Reads `is` with the reader of `extension`; `ok` and `messages` say what
+// CGAL's readers returned and printed.
+inline void read_points_by_extension(std::istream& is, const std::string& filename, const std::string& extension,
+                                     Point_set& points, bool& ok, std::string& messages)
+{
+  const std::string quoted = "'" + filename + "'";
+  if (extension == ".xyz" || extension == ".pwn") {
+    read_point_columns(is, filename, extension == ".pwn", points);
+  } else if (extension == ".ply") {
+    check_ply(is, filename);
+    is.clear();
+    is.seekg(0);
+    messages = input_detail::quietly([&] { ok = CGAL::IO::read_PLY(is, points); });
+  } else if (extension == ".off") {
+    const long long declared = off_vertex_count(is);
+    is.clear();
+    is.seekg(0);
+    messages = input_detail::quietly([&] { ok = CGAL::IO::read_OFF(is, points); });
+    if (ok && declared >= 0 && std::size_t(declared) != points.size())
+      throw Input_error(quoted + ": the header declares " + std::to_string(declared) + " vertices but " +
+                        std::to_string(points.size()) + " could be read (malformed or missing vertex " +
+                        std::to_string(points.size() + 1) + ")");
+  } else if (extension == ".obj") {
+    read_obj_vertices(is, filename, points);
   }
 }
 
@@ -378,24 +465,10 @@ inline Point_set read_input(const std::string& filename)
   Point_set points;
   bool ok = true;
   std::string messages; // what CGAL's reader printed
-  if (extension == ".xyz" || extension == ".pwn") {
-    read_point_columns(is, filename, extension == ".pwn", points);
-  } else if (extension == ".ply") {
-    check_ply(is, filename);
-    is.clear();
-    is.seekg(0);
-    messages = input_detail::quietly([&] { ok = CGAL::IO::read_PLY(is, points); });
-  } else if (extension == ".off") {
-    const long long declared = off_vertex_count(is);
-    is.clear();
-    is.seekg(0);
-    messages = input_detail::quietly([&] { ok = CGAL::IO::read_OFF(is, points); });
-    if (ok && declared >= 0 && std::size_t(declared) != points.size())
-      throw Input_error(quoted + ": the header declares " + std::to_string(declared) + " vertices but " +
-                        std::to_string(points.size()) + " could be read (malformed or missing vertex " +
-                        std::to_string(points.size() + 1) + ")");
-  } else if (extension == ".obj") {
-    read_obj_vertices(is, filename, points);
+  try {
+    read_points_by_extension(is, filename, extension, points, ok, messages);
+  } catch (const CGAL::Failure_exception& failure) { // a check of CGAL's that ours missed
+    throw Input_error(quoted + ": cannot read it as " + extension.substr(1) + " (CGAL: " + failure.expression() + ")");
   }
   if (!ok)
     throw Input_error(quoted + ": cannot read it as " + extension.substr(1) +

@@ -1047,4 +1047,35 @@ TEST(ToolInput, ObjNormals)
   }
 }
 
+// fuzz_point_readers found this: CGAL's PLY reader asserted (and the tool
+// aborted) on a binary vertex whose x is a uchar while y and z are floats.
+TEST(ToolInput, PlyCoordinatesOfMixedTypesAreRefused)
+{
+  const fs::path folder = test_folder("ply_types");
+  const std::string header_start = "ply\nformat binary_little_endian 1.0\nelement vertex 1\n";
+  const float yz[2] = {2.0f, 3.0f};
+  {
+    std::ofstream os(folder / "mixed.ply", std::ios::binary);
+    os << header_start << "property uchar x\nproperty float y\nproperty float z\nend_header\n";
+    os.put(char(1));
+    os.write(reinterpret_cast<const char*>(yz), sizeof yz);
+  }
+  try {
+    read_input((folder / "mixed.ply").string());
+    ADD_FAILURE() << "mixed.ply was read";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex property x has type 'uchar'"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream os(folder / "floats.ply", std::ios::binary);
+    os << header_start << "property float32 x\nproperty float y\nproperty float z\nend_header\n";
+    const float x = 1.0f;
+    os.write(reinterpret_cast<const char*>(&x), sizeof x);
+    os.write(reinterpret_cast<const char*>(yz), sizeof yz);
+  }
+  const Point_set points = read_input((folder / "floats.ply").string());
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points.point(*points.begin()), Point_3(1, 2, 3));
+}
+
 } // namespace
