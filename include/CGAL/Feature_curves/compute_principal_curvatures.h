@@ -137,16 +137,15 @@ inline bool has_tangent_plane(double pca_largest, double pca_middle)
   return pca_middle > 1e-6 * pca_largest;
 }
 
-// Fits a jet at point i to its k nearest neighbours (itself first): the
-// package's own degree-2 fitter by default, `CGAL::Monge_via_jet_fitting` for
-// higher degrees.  `residual` receives the fit's RMS residual (degree 2 only).
+// Fits a jet to the k points of `row` (the point, then its nearest
+// neighbours): the package's own degree-2 fitter by default,
+// `CGAL::Monge_via_jet_fitting` for higher degrees.  `residual` receives the
+// fit's RMS residual (degree 2 only).
 template <class GeomTraits>
-Principal_curvatures<GeomTraits> fit_jet_at(std::size_t i, const std::vector<typename GeomTraits::Point_3>& points,
-                                            const Neighbor_graph<GeomTraits>& graph, std::size_t k,
-                                            const Fit_settings& settings, double* residual = nullptr)
+Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std::vector<typename GeomTraits::Point_3>& points,
+                                            std::size_t k, const Fit_settings& settings, double* residual = nullptr)
 {
   typedef typename GeomTraits::Point_3 Point_3;
-  const std::uint32_t* row = graph.neighbors(i);
   Principal_curvatures<GeomTraits> c;
   if (settings.degree_fitting == 2 && settings.degree_monge == 2) {
     const Quadric_jet jet = fit_quadric_jet(k, [&](std::size_t j) -> const Point_3& { return points[row[j]]; });
@@ -169,18 +168,26 @@ Principal_curvatures<GeomTraits> fit_jet_at(std::size_t i, const std::vector<typ
   return c;
 }
 
-// Fits a jet at every point.  Normals are left as the fits give them.
+// Fits a jet at every point to its k nearest points: from the rows of
+// `graph` when it holds k, otherwise found again and not stored (a graph of
+// k = 60 on a noisy cloud would take 240 bytes a point).  Normals are left as
+// the fits give them.
 template <class ConcurrencyTag, class GeomTraits>
 bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
               const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
               Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
 {
   out.assign(points.size(), Principal_curvatures<GeomTraits>());
+  k = std::min(k, points.size());
+  if (k > graph.k())
+    return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(
+      points, k, progress,
+      [&](std::uint32_t i, const std::uint32_t* row) { out[i] = fit_jet_at<GeomTraits>(row, points, k, settings); });
   std::vector<std::uint32_t> all(points.size());
   for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
   CGAL::for_each<ConcurrencyTag>(all, [&](std::uint32_t i) {
     if (!progress.advance()) return false;
-    out[i] = fit_jet_at(i, points, graph, k, settings);
+    out[i] = fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, settings);
     return true;
   });
   return !progress.interrupted();
@@ -201,7 +208,7 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
   std::vector<double> residuals;
   for (std::size_t i = 0; i < points.size(); i += step) {
     double r = -1;
-    fit_jet_at(i, points, graph, k, quadric, &r);
+    fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, quadric, &r);
     if (r >= 0) residuals.push_back(r);
   }
   if (residuals.empty()) return 0;
@@ -211,7 +218,7 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
 
 // Orients the normals of `curvatures`: along `reference` normals when given
 // (one per point), otherwise along a minimum spanning tree of `graph`.
-template <class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits>
 void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
                        const Neighbor_graph<GeomTraits>& graph,
                        const std::vector<typename GeomTraits::Vector_3>* reference,
@@ -223,10 +230,11 @@ void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
         flip_orientation(curvatures[i]);
     return;
   }
-  std::vector<typename GeomTraits::Vector_3> normals(curvatures.size());
-  for (std::size_t i = 0; i < curvatures.size(); ++i)
-    normals[i] = curvatures[i].valid ? curvatures[i].normal : typename GeomTraits::Vector_3(0, 0, 0);
-  const std::vector<signed char> sign = orient_normals_along_mst(points, graph, normals);
+  const typename GeomTraits::Vector_3 none(0, 0, 0);
+  auto normal_of = [&](std::size_t i) -> const typename GeomTraits::Vector_3& {
+    return curvatures[i].valid ? curvatures[i].normal : none;
+  };
+  const std::vector<signed char> sign = orient_normals_along_mst<ConcurrencyTag>(points, graph, normal_of);
   for (std::size_t i = 0; i < curvatures.size(); ++i)
     if (sign[i] < 0) flip_orientation(curvatures[i]);
 }
@@ -268,16 +276,11 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
     return false;
   out.average_spacing = CGAL::to_double(out.graph.average_spacing(points));
   out.noise = estimate_noise(points, out.graph, std::min(first_k, out.graph.k()));
-  const std::size_t k = adapted_neighbors(settings, out.noise, out.average_spacing);
-  if (k > out.graph.k() && out.graph.k() < n) {
-    progress.start_step(n, begin + 0.3 * span, begin + 0.5 * span);
-    if (!out.graph.template build<ConcurrencyTag>(points, k, progress)) return false;
-  }
-  out.number_of_neighbors = std::min(k, out.graph.k());
-  progress.start_step(n, begin + 0.5 * span, begin + 0.95 * span);
+  out.number_of_neighbors = std::min(adapted_neighbors(settings, out.noise, out.average_spacing), n);
+  progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
   if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, progress, out.curvatures))
     return false;
-  orient_curvatures(points, out.graph, reference, out.curvatures);
+  orient_curvatures<ConcurrencyTag>(points, out.graph, reference, out.curvatures);
   return progress.report(end);
 }
 
@@ -398,7 +401,7 @@ compute_principal_curvatures(const PointRange& points,
   using CGAL::parameters::get_parameter;
 
   const internal::Fit_settings settings = internal::Fit_settings::from(np);
-  const auto input = internal::read_input_points<GT>(points, Helper::get_const_point_map(points, np));
+  const auto input = internal::read_input_points<GT, ConcurrencyTag>(points, Helper::get_const_point_map(points, np));
   internal::check_enough_points<GT>(input.unique_points.size(), settings);
   internal::Progress progress(
     choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>()));

@@ -173,7 +173,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   const internal::Fit_settings fit = internal::Fit_settings::from(np);
   const auto policy = choose_parameter(get_parameter(np, internal_np::neighborhood_policy),
                                        Oriented_ellipsoid_neighborhood());
-  const auto input = internal::read_input_points<GT>(points, Helper::get_const_point_map(points, np));
+  const auto input = internal::read_input_points<GT, ConcurrencyTag>(points, Helper::get_const_point_map(points, np));
   const std::vector<typename GT::Point_3>& pts = input.unique_points;
   internal::check_enough_points<GT>(pts.size(), fit);
   stats.input_points = input.input_size();
@@ -234,7 +234,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   Feature_curve_network<GT> curves;
   {
     internal::Phase_timer timer(stats.phase_seconds[2]);
-    curves = internal::grow_curves(pts, curvatures, features, stats.neighbor_radius);
+    curves = internal::grow_curves<ConcurrencyTag>(pts, curvatures, features, stats.neighbor_radius);
     stats.grown_polylines = curves.polylines.size();
   }
   if (!progress.report(0.98)) return interrupted();

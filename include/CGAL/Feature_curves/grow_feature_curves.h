@@ -8,6 +8,8 @@
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/internal/Crease_locator.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
+#include <CGAL/for_each.h>
+#include <CGAL/tags.h>
 #include <CGAL/Feature_curves/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -183,28 +185,31 @@ private:
 };
 
 // Places every vertex of the grown curves on the crest of the surface (see
-// Crease_locator), with the curve's direction at the vertex.
-template <class GeomTraits>
+// Crease_locator), with the curve's direction at the vertex.  Vertices are
+// placed independently of each other, in parallel with Parallel_tag.
+template <class ConcurrencyTag, class GeomTraits>
 void locate_on_crests(const std::vector<typename GeomTraits::Point_3>& points,
                       const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double neighbor_radius,
                       Feature_curve_network<GeomTraits>& network)
 {
   typedef typename GeomTraits::Vector_3 Vector_3;
   const Crease_locator<GeomTraits> locator(points, curvatures, neighbor_radius);
-  for (std::size_t c = 0; c < network.polylines.size(); ++c) {
-    const auto original = network.polylines[c];
-    auto& polyline = network.polylines[c];
-    for (std::size_t i = 0; i < original.size(); ++i) {
-      const std::size_t before = i > 0 ? i - 1 : i, after = i + 1 < original.size() ? i + 1 : i;
-      Vector_3 tangent = original[after] - original[before];
-      const double l = std::sqrt(CGAL::to_double(tangent.squared_length()));
-      if (!(l > 0)) continue;
-      polyline[i] = locator.locate(original[i], tangent / l, network.types[c]);
-    }
-  }
+  const auto original = network.polylines;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices; // (curve, vertex)
+  for (std::size_t c = 0; c < original.size(); ++c)
+    for (std::size_t i = 0; i < original[c].size(); ++i) vertices.emplace_back(std::uint32_t(c), std::uint32_t(i));
+  CGAL::for_each<ConcurrencyTag>(vertices, [&](const std::pair<std::uint32_t, std::uint32_t>& v) {
+    const auto& line = original[v.first];
+    const std::size_t i = v.second;
+    const std::size_t before = i > 0 ? i - 1 : i, after = i + 1 < line.size() ? i + 1 : i;
+    Vector_3 tangent = line[after] - line[before];
+    const double l = std::sqrt(CGAL::to_double(tangent.squared_length()));
+    if (l > 0) network.polylines[v.first][i] = locator.locate(line[i], tangent / l, network.types[v.first]);
+    return true;
+  });
 }
 
-template <class GeomTraits>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class GeomTraits>
 Feature_curve_network<GeomTraits>
 grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
             const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
@@ -214,7 +219,7 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
   Curve_grower<GeomTraits> grower(points, curvatures, features, neighbor_radius);
   grower.grow(Feature_type::RIDGE, network);
   grower.grow(Feature_type::VALLEY, network);
-  locate_on_crests(points, curvatures, neighbor_radius, network);
+  locate_on_crests<ConcurrencyTag>(points, curvatures, neighbor_radius, network);
   network.statistics.grown_polylines = network.polylines.size();
   return network;
 }

@@ -6,6 +6,11 @@
 
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +18,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -24,7 +30,7 @@ struct Input_points
 {
   typedef typename GeomTraits::Point_3 Point_3;
 
-  std::vector<Point_3> unique_points;      // distinct positions, in order of first appearance
+  std::vector<Point_3> unique_points;      // distinct positions, in spatial (Morton) order
   std::vector<std::uint32_t> unique_index; // for each input point, its entry in unique_points
   std::size_t input_size() const { return unique_index.size(); }
 };
@@ -36,7 +42,50 @@ bool is_finite_point(const Point_3& p)
          std::isfinite(CGAL::to_double(p.z()));
 }
 
-template <class GeomTraits, class PointRange, class PointMap>
+// The position of each point along a Morton (Z-order) curve through its
+// bounding box, 10 bits per axis.  Equal points get equal keys.  The grid is
+// coarse on purpose: with cells far wider than the rounding of coordinates,
+// a translated or rounded copy of a cloud falls into the same cells, hence
+// into the same order, and gives the same curves (the order still breaks
+// ties); within a cell the coordinates decide.
+template <class Point_3>
+std::vector<std::uint64_t> morton_keys(const std::vector<Point_3>& points)
+{
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Point_3& p : points)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], CGAL::to_double(p[a]));
+      hi[a] = std::max(hi[a], CGAL::to_double(p[a]));
+    }
+  const double cells = double((1u << 10) - 1);
+  double scale[3];
+  for (int a = 0; a < 3; ++a) scale[a] = hi[a] > lo[a] ? cells / (hi[a] - lo[a]) : 0.0;
+  // Spreads the 21 low bits of v to every third bit.
+  auto spread = [](std::uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  };
+  std::vector<std::uint64_t> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) {
+      // min() keeps an overflowing difference (hi - lo beyond DBL_MAX) in range.
+      const double cell = std::min(cells, (CGAL::to_double(points[i][a]) - lo[a]) * scale[a]);
+      key |= spread(std::uint64_t(cell >= 0 ? cell : 0.0)) << a;
+    }
+    keys[i] = key;
+  }
+  return keys;
+}
+
+// With Parallel_tag the sort runs in parallel, to the same result (the
+// order is total).
+template <class GeomTraits, class ConcurrencyTag = CGAL::Sequential_tag, class PointRange, class PointMap>
 Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap point_map)
 {
   typedef typename GeomTraits::Point_3 Point_3;
@@ -56,36 +105,34 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
   // Sort indices lexicographically so that equal positions are adjacent; the
   // first occurrence in input order represents each group, which keeps the
   // output independent of the sort.
+  // One sort both groups the duplicates and puts the distinct points in
+  // spatial order (along a Morton curve), so that neighbours in space are
+  // mostly neighbours in memory for every later phase.
+  std::vector<std::uint64_t> key = morton_keys(points);
   std::vector<std::uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
   auto less = [&](std::uint32_t a, std::uint32_t b) {
+    if (key[a] != key[b]) return key[a] < key[b];
     const Point_3 &p = points[a], &q = points[b];
     if (p.x() != q.x()) return p.x() < q.x();
     if (p.y() != q.y()) return p.y() < q.y();
     if (p.z() != q.z()) return p.z() < q.z();
     return a < b;
   };
-  std::sort(order.begin(), order.end(), less);
-  std::vector<std::uint32_t> representative(points.size());
-  for (std::size_t i = 0; i < order.size();) {
-    std::size_t j = i;
-    while (j < order.size() && points[order[j]] == points[order[i]]) {
-      representative[order[j]] = order[i];
-      ++j;
-    }
-    i = j;
-  }
+#ifdef CGAL_LINKED_WITH_TBB
+  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+    tbb::parallel_sort(order.begin(), order.end(), less);
+  else
+#endif
+    std::sort(order.begin(), order.end(), less);
+  key.clear();
+  key.shrink_to_fit();
 
   Input_points<GeomTraits> result;
   result.unique_index.resize(points.size());
-  std::vector<std::uint32_t> unique_of(points.size(), std::numeric_limits<std::uint32_t>::max());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::uint32_t r = representative[i];
-    if (unique_of[r] == std::numeric_limits<std::uint32_t>::max()) {
-      unique_of[r] = std::uint32_t(result.unique_points.size());
-      result.unique_points.push_back(points[r]);
-    }
-    result.unique_index[i] = unique_of[r];
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (i == 0 || points[order[i]] != points[order[i - 1]]) result.unique_points.push_back(points[order[i]]);
+    result.unique_index[order[i]] = std::uint32_t(result.unique_points.size() - 1);
   }
   return result;
 }

@@ -8,6 +8,11 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
 
 #include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_invoke.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -15,6 +20,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -29,8 +35,10 @@ public:
   // smaller index.
   typedef std::pair<double, std::uint32_t> Neighbor;
 
-  template <class Point_3>
-  explicit Kd_tree(const std::vector<Point_3>& points)
+  // Built in parallel with ConcurrencyTag = Parallel_tag (the two halves of
+  // a large node at once), into the same tree as sequentially.
+  template <class Point_3, class ConcurrencyTag = CGAL::Sequential_tag>
+  explicit Kd_tree(const std::vector<Point_3>& points, ConcurrencyTag = ConcurrencyTag())
   {
     const std::size_t n = points.size();
     m_coordinates.resize(n);
@@ -39,8 +47,7 @@ public:
                           CGAL::to_double(points[i].z())};
     m_order.resize(n);
     std::iota(m_order.begin(), m_order.end(), 0u);
-    m_nodes.reserve(2 * (n / leaf_size + 1));
-    if (n > 0) build(0, std::uint32_t(n));
+    if (n > 0) m_nodes = build_subtree<ConcurrencyTag>(0, std::uint32_t(n));
     // Leaf points stored in tree order, for locality.
     m_sorted.resize(n);
     for (std::size_t i = 0; i < n; ++i) m_sorted[i] = m_coordinates[m_order[i]];
@@ -79,11 +86,50 @@ private:
     double split;
   };
 
-  std::uint32_t build(std::uint32_t begin, std::uint32_t end)
+  // The nodes of the subtree over m_order[begin, end) in depth-first order,
+  // its root first, with indices local to the subtree.  With Parallel_tag,
+  // the halves of a node over more than `parallel_size` points are built
+  // at once and then put one after the other: the order of the sequential
+  // build.
+  template <class ConcurrencyTag>
+  std::vector<Node> build_subtree(std::uint32_t begin, std::uint32_t end)
   {
-    const std::uint32_t id = std::uint32_t(m_nodes.size());
-    m_nodes.push_back(Node{begin, end, no_child, no_child, 0, 0.0});
-    if (end - begin <= leaf_size) return id;
+    std::vector<Node> nodes;
+#ifdef CGAL_LINKED_WITH_TBB
+    constexpr std::uint32_t parallel_size = 16384;
+    if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value && end - begin > parallel_size) {
+      nodes.push_back(Node{begin, end, no_child, no_child, 0, 0.0});
+      std::uint32_t middle;
+      if (!split(nodes[0], middle)) return nodes;
+      std::vector<Node> left, right;
+      tbb::parallel_invoke([&] { left = build_subtree<ConcurrencyTag>(begin, middle); },
+                           [&] { right = build_subtree<ConcurrencyTag>(middle, end); });
+      nodes[0].left = 1;
+      nodes[0].right = std::uint32_t(1 + left.size());
+      for (const std::vector<Node>* part : {&left, &right}) {
+        const std::uint32_t shift = std::uint32_t(nodes.size());
+        for (Node node : *part) {
+          if (node.left != no_child) {
+            node.left += shift;
+            node.right += shift;
+          }
+          nodes.push_back(node);
+        }
+      }
+      return nodes;
+    }
+#endif
+    nodes.reserve(2 * ((end - begin) / leaf_size + 1));
+    build(begin, end, nodes);
+    return nodes;
+  }
+
+  // Chooses the axis and the split of `node` (widest extent, median point)
+  // and partitions its range; false if it stays a leaf.
+  bool split(Node& node, std::uint32_t& middle)
+  {
+    const std::uint32_t begin = node.begin, end = node.end;
+    if (end - begin <= leaf_size) return false;
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (std::uint32_t i = begin; i < end; ++i)
       for (int a = 0; a < 3; ++a) {
@@ -93,21 +139,29 @@ private:
     int axis = 0;
     for (int a = 1; a < 3; ++a)
       if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
-    if (!(hi[axis] > lo[axis])) return id; // all coincide: keep as a leaf
-    const std::uint32_t middle = begin + (end - begin) / 2;
+    if (!(hi[axis] > lo[axis])) return false; // all coincide: keep as a leaf
+    middle = begin + (end - begin) / 2;
     std::nth_element(m_order.begin() + begin, m_order.begin() + middle, m_order.begin() + end,
                      [&](std::uint32_t a, std::uint32_t b) {
                        const double ca = m_coordinates[a][axis], cb = m_coordinates[b][axis];
                        return ca != cb ? ca < cb : a < b;
                      });
-    const double split = m_coordinates[m_order[middle]][axis];
-    const std::uint32_t left = build(begin, middle);
-    const std::uint32_t right = build(middle, end);
-    Node& node = m_nodes[id];
-    node.left = left;
-    node.right = right;
     node.axis = axis;
-    node.split = split;
+    node.split = m_coordinates[m_order[middle]][axis];
+    return true;
+  }
+
+  // Appends the subtree over [begin, end) to `nodes`; returns its root.
+  std::uint32_t build(std::uint32_t begin, std::uint32_t end, std::vector<Node>& nodes)
+  {
+    const std::uint32_t id = std::uint32_t(nodes.size());
+    nodes.push_back(Node{begin, end, no_child, no_child, 0, 0.0});
+    std::uint32_t middle;
+    if (!split(nodes[id], middle)) return id;
+    const std::uint32_t left = build(begin, middle, nodes);
+    const std::uint32_t right = build(middle, end, nodes);
+    nodes[id].left = left;
+    nodes[id].right = right;
     return id;
   }
 

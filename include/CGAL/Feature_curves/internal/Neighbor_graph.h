@@ -35,18 +35,30 @@ public:
   {
     m_k = std::min(k, points.size());
     m_indices.assign(points.size() * m_k, 0);
-    const Kd_tree tree(points);
+    return for_each_row<ConcurrencyTag>(points, m_k, progress, [&](std::uint32_t i, const std::uint32_t* row) {
+      std::copy(row, row + m_k, &m_indices[std::size_t(i) * m_k]);
+    });
+  }
+
+  // Calls f(i, row) for every point i, with row its k nearest points as
+  // `build` stores them, without storing them: for a k too large to keep
+  // (k times 4 bytes a point).  Returns false if the callback interrupted.
+  template <class ConcurrencyTag, class F>
+  static bool for_each_row(const std::vector<Point_3>& points, std::size_t k, Progress& progress, const F& f)
+  {
+    k = std::min(k, points.size());
+    const Kd_tree tree(points, ConcurrencyTag());
     CGAL::for_each<ConcurrencyTag>(tree.order(), [&](std::uint32_t i) {
       if (!progress.advance()) return false;
       thread_local std::vector<Kd_tree::Neighbor> best;
-      thread_local std::vector<std::uint32_t> found;
+      thread_local std::vector<std::uint32_t> found, row;
       const Point_3& p = points[i];
-      tree.nearest({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, m_k, best, found);
-      std::uint32_t* row = &m_indices[std::size_t(i) * m_k];
-      std::size_t n = 0;
-      row[n++] = i;
-      for (std::size_t j = 0; j < found.size() && n < m_k; ++j)
-        if (found[j] != i) row[n++] = found[j];
+      tree.nearest({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, k, best, found);
+      row.clear();
+      row.push_back(i);
+      for (std::size_t j = 0; j < found.size() && row.size() < k; ++j)
+        if (found[j] != i) row.push_back(found[j]);
+      f(i, row.data());
       return true;
     });
     return !progress.interrupted();
