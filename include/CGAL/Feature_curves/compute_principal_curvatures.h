@@ -263,6 +263,29 @@ inline std::size_t adapted_neighbors(const Fit_settings& settings, double noise,
                               std::round(double(Fit_settings::default_neighbors) * ratio)));
 }
 
+// The first steps of phase 1, which also give omega: the neighbour graph,
+// the average spacing, the noise and the number of neighbours of the fits.
+template <class ConcurrencyTag, class GeomTraits>
+bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, const Fit_settings& settings,
+                   Progress& progress, Curvature_estimate<GeomTraits>& out)
+{
+  const std::size_t first_k = settings.adaptive ? Fit_settings::default_neighbors : settings.number_of_neighbors;
+  if (!out.graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress)) return false;
+  out.average_spacing = CGAL::to_double(out.graph.average_spacing(points));
+  out.noise = estimate_noise(points, out.graph, std::min(first_k, out.graph.k()));
+  out.number_of_neighbors = std::min(adapted_neighbors(settings, out.noise, out.average_spacing), points.size());
+  return true;
+}
+
+// omega from the named parameters and the scale measured by measure_scale():
+// the default grows with the number of neighbours of the fits.
+template <class GeomTraits, class NP>
+double pipeline_neighbor_radius(const NP& np, const Curvature_estimate<GeomTraits>& scale)
+{
+  return neighbor_radius(np, scale.average_spacing,
+                         double(scale.number_of_neighbors) / double(Fit_settings::default_neighbors));
+}
+
 template <class ConcurrencyTag, class GeomTraits>
 bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points, const Fit_settings& settings,
                          const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
@@ -270,13 +293,8 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
 {
   const std::size_t n = points.size();
   const double span = end - begin;
-  const std::size_t first_k = settings.adaptive ? Fit_settings::default_neighbors : settings.number_of_neighbors;
   progress.start_step(n, begin, begin + 0.3 * span);
-  if (!out.graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress))
-    return false;
-  out.average_spacing = CGAL::to_double(out.graph.average_spacing(points));
-  out.noise = estimate_noise(points, out.graph, std::min(first_k, out.graph.k()));
-  out.number_of_neighbors = std::min(adapted_neighbors(settings, out.noise, out.average_spacing), n);
+  if (!measure_scale<ConcurrencyTag>(points, settings, progress, out)) return false;
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
   if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, progress, out.curvatures))
     return false;
@@ -292,14 +310,10 @@ double standalone_neighbor_radius(const std::vector<typename GeomTraits::Point_3
 {
   if (parameter_given(np, CGAL::internal_np::neighbor_radius)) return neighbor_radius(np, 0.0);
   const auto input = read_input_points<GeomTraits>(points, CGAL::Identity_property_map<typename GeomTraits::Point_3>());
-  const Fit_settings settings = Fit_settings::from(np);
-  Neighbor_graph<GeomTraits> graph;
+  Curvature_estimate<GeomTraits> scale;
   Progress silent;
-  graph.template build<CGAL::Sequential_tag>(input.unique_points, Fit_settings::default_neighbors, silent);
-  const double spacing = CGAL::to_double(graph.average_spacing(input.unique_points));
-  const double noise = estimate_noise(input.unique_points, graph, graph.k());
-  return neighbor_radius(np, spacing, double(adapted_neighbors(settings, noise, spacing)) /
-                                        double(Fit_settings::default_neighbors));
+  measure_scale<CGAL::Sequential_tag>(input.unique_points, Fit_settings::from(np), silent, scale);
+  return pipeline_neighbor_radius(np, scale);
 }
 
 // Reads the user's normals (one per input point) onto the distinct points.

@@ -207,9 +207,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
     stats.average_spacing = estimate.average_spacing;
     stats.noise = estimate.noise;
     stats.number_of_neighbors = estimate.number_of_neighbors;
-    const double omega = internal::neighbor_radius(
-      np, stats.average_spacing,
-      double(estimate.number_of_neighbors) / double(internal::Fit_settings::default_neighbors));
+    const double omega = internal::pipeline_neighbor_radius(np, estimate);
     stats.neighbor_radius = omega;
     internal::curvature_thresholds(np, omega, stats.ridge_threshold, stats.valley_threshold);
     correlation = internal::Correlation_settings::from(np, omega);
