@@ -146,8 +146,27 @@ private:
                        const double ca = m_coordinates[a][axis], cb = m_coordinates[b][axis];
                        return ca != cb ? ca < cb : a < b;
                      });
+    // Left gets the coordinates below the split, right the others, so that a
+    // query on the split plane descends first where the points on the plane
+    // are.  With the ties at the median left on both sides, or on the wrong
+    // one, a query on a plane of equal coordinates (the faces of a CAD part)
+    // started far from its neighbours and visited a number of leaves growing
+    // with the cloud: 640 a query on a 4M-point cube, against 20 at 100k.
+    const auto coordinate = [&](std::uint32_t i) { return m_coordinates[i][axis]; };
+    const auto first = m_order.begin() + begin, last = m_order.begin() + end;
+    double value = coordinate(m_order[middle]);
+    auto cut = std::partition(first, m_order.begin() + middle,
+                              [&](std::uint32_t i) { return coordinate(i) < value; });
+    if (cut == first) { // the median is the least value: the split goes above it
+      cut = std::partition(m_order.begin() + middle, last,
+                           [&](std::uint32_t i) { return !(value < coordinate(i)); });
+      value = coordinate(*std::min_element(cut, last, [&](std::uint32_t a, std::uint32_t b) {
+        return coordinate(a) < coordinate(b);
+      }));
+    }
+    middle = std::uint32_t(cut - m_order.begin());
     node.axis = axis;
-    node.split = m_coordinates[m_order[middle]][axis];
+    node.split = value;
     return true;
   }
 
