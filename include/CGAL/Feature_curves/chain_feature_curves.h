@@ -17,6 +17,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -584,41 +585,77 @@ private:
     return CGAL::to_double((p + s * seg - x).squared_length()) <= 1e-18 * l2 + 1e-300;
   }
 
-  // Step 3.
+  // Step 3.  Where exactly two ends meet, the two curves become one (or the
+  // curve closes, if both ends are its own), taking the points in increasing
+  // order and always the least one where a merge can happen.  Built once and
+  // updated, not rebuilt after each merge: a merge changes the ends only at
+  // its point and at the far ends of the merged curve, so only those points
+  // are looked at again.  Curves merged away are dropped at the end, the
+  // others keeping their order.
   void merge_through_points()
   {
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      std::map<std::array<double, 3>, std::vector<std::pair<std::size_t, bool>>> ends_at;
-      for (std::size_t c = 0; c < m_polylines.size(); ++c) {
-        const Polyline& p = m_polylines[c];
-        if (p.size() < 2 || is_closed(p)) continue;
-        ends_at[key(p.front())].emplace_back(c, false);
-        ends_at[key(p.back())].emplace_back(c, true);
-      }
-      for (const auto& entry : ends_at) {
-        if (entry.second.size() != 2) continue;
-        const auto [a, a_back] = entry.second[0];
-        const auto [b, b_back] = entry.second[1];
-        if (a == b) { // both ends of one curve: close it
-          Polyline& p = m_polylines[a];
-          p.back() = p.front();
-          changed = true;
-          break;
-        }
-        if (m_types[a] != m_types[b]) continue;
-        Polyline first = m_polylines[a], second = m_polylines[b];
-        if (!a_back) std::reverse(first.begin(), first.end());
-        if (b_back) std::reverse(second.begin(), second.end());
-        first.insert(first.end(), second.begin() + 1, second.end());
-        m_polylines[a] = std::move(first);
-        m_polylines.erase(m_polylines.begin() + std::ptrdiff_t(b));
-        m_types.erase(m_types.begin() + std::ptrdiff_t(b));
-        changed = true;
-        break;
-      }
+    typedef std::array<double, 3> Key;
+    typedef std::pair<std::size_t, bool> Curve_end; // (curve, at back), fronts before backs
+    std::map<Key, std::vector<Curve_end>> ends_at;
+    for (std::size_t c = 0; c < m_polylines.size(); ++c) {
+      const Polyline& p = m_polylines[c];
+      if (p.size() < 2 || is_closed(p)) continue;
+      ends_at[key(p.front())].emplace_back(c, false);
+      ends_at[key(p.back())].emplace_back(c, true);
     }
+    std::set<Key> pending;
+    for (const auto& entry : ends_at) pending.insert(pending.end(), entry.first);
+    std::vector<char> merged_away(m_polylines.size(), 0);
+    auto forget = [&](std::size_t c) { // c closed: its ends no longer count
+      for (const Key& k : {key(m_polylines[c].front()), key(m_polylines[c].back())}) {
+        auto& list = ends_at[k];
+        list.erase(std::remove_if(list.begin(), list.end(), [&](const Curve_end& e) { return e.first == c; }),
+                   list.end());
+        pending.insert(k);
+      }
+    };
+    while (!pending.empty()) {
+      const Key at = *pending.begin();
+      pending.erase(pending.begin());
+      std::vector<Curve_end>& list = ends_at[at];
+      if (list.size() != 2) continue;
+      const auto [a, a_back] = list[0];
+      const auto [b, b_back] = list[1];
+      if (a == b) { // both ends of one curve: close it
+        Polyline& p = m_polylines[a];
+        p.back() = p.front();
+        list.clear();
+        if (is_closed(p)) forget(a);
+        continue;
+      }
+      if (m_types[a] != m_types[b]) continue;
+      const Key a_far = key(a_back ? m_polylines[a].front() : m_polylines[a].back());
+      const Key b_far = key(b_back ? m_polylines[b].front() : m_polylines[b].back());
+      Polyline first = std::move(m_polylines[a]), second = std::move(m_polylines[b]);
+      if (!a_back) std::reverse(first.begin(), first.end());
+      if (b_back) std::reverse(second.begin(), second.end());
+      first.insert(first.end(), second.begin() + 1, second.end());
+      m_polylines[a] = std::move(first);
+      merged_away[b] = 1;
+      list.clear();
+      // a's far end is now its front, b's far end its back.
+      for (const auto& [far, from, now_back] : {std::make_tuple(a_far, a, false), std::make_tuple(b_far, b, true)}) {
+        auto& ends = ends_at[far];
+        for (Curve_end& e : ends)
+          if (e.first == from && e.second == (from == a ? !a_back : !b_back)) e = Curve_end(a, now_back);
+        std::sort(ends.begin(), ends.end());
+        pending.insert(far);
+      }
+      if (is_closed(m_polylines[a])) forget(a);
+    }
+    std::size_t kept = 0;
+    for (std::size_t c = 0; c < m_polylines.size(); ++c)
+      if (!merged_away[c]) {
+        if (kept != c) m_polylines[kept] = std::move(m_polylines[c]); // not onto itself: that would empty it
+        m_types[kept++] = m_types[c];
+      }
+    m_polylines.resize(kept);
+    m_types.resize(kept);
   }
 
   // Step 4.  Returns the number of curves removed.

@@ -197,7 +197,7 @@ bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
 // default neighbourhoods of up to 4000 evenly spread points, scaled for the
 // six fitted coefficients.  On clean surfaces it is the (tiny) third-order
 // misfit; creases are too few to move the median.
-template <class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits>
 double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
                       const Neighbor_graph<GeomTraits>& graph, std::size_t k)
 {
@@ -205,12 +205,15 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
   if (k <= 6) return 0;
   Fit_settings quadric;
   const std::size_t step = std::max<std::size_t>(1, points.size() / 4000);
-  std::vector<double> residuals;
-  for (std::size_t i = 0; i < points.size(); i += step) {
-    double r = -1;
-    fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, quadric, &r);
-    if (r >= 0) residuals.push_back(r);
-  }
+  std::vector<std::uint32_t> sampled;
+  for (std::size_t i = 0; i < points.size(); i += step) sampled.push_back(std::uint32_t(i));
+  std::vector<double> residuals(sampled.size(), -1.0); // -1: no fit
+  CGAL::for_each<ConcurrencyTag>(sampled, [&](const std::uint32_t& i) {
+    fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, quadric, &residuals[std::size_t(&i - sampled.data())]);
+    return true;
+  });
+  residuals.erase(std::remove_if(residuals.begin(), residuals.end(), [](double r) { return !(r >= 0); }),
+                  residuals.end());
   if (residuals.empty()) return 0;
   std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
   return residuals[residuals.size() / 2] * std::sqrt(double(k) / double(k - 6));
@@ -271,8 +274,8 @@ bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, cons
 {
   const std::size_t first_k = settings.adaptive ? Fit_settings::default_neighbors : settings.number_of_neighbors;
   if (!out.graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress)) return false;
-  out.average_spacing = CGAL::to_double(out.graph.average_spacing(points));
-  out.noise = estimate_noise(points, out.graph, std::min(first_k, out.graph.k()));
+  out.average_spacing = CGAL::to_double(out.graph.template average_spacing<ConcurrencyTag>(points));
+  out.noise = estimate_noise<ConcurrencyTag>(points, out.graph, std::min(first_k, out.graph.k()));
   out.number_of_neighbors = std::min(adapted_neighbors(settings, out.noise, out.average_spacing), points.size());
   return true;
 }

@@ -63,7 +63,7 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
 // `radius` from every candidate point: rays of nearly parallel or bending ends
 // can meet in the air, and no corner lies where the cloud has no crease.  Such
 // a junction moves to its nearest candidate, in every curve that shares it.
-template <class GT>
+template <class ConcurrencyTag, class GT>
 std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& points,
                                       const std::vector<Feature_type>& candidates, double radius,
                                       Feature_curve_network<GT>& curves)
@@ -73,7 +73,7 @@ std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& p
   for (std::uint32_t i = 0; i < candidates.size(); ++i)
     if (candidates[i] != Feature_type::NONE) members.push_back(i);
   if (members.empty() || curves.junctions.empty()) return 0;
-  const Point_grid<GT> grid(points, members, radius);
+  const Point_grid<GT> grid(points, members, radius, ConcurrencyTag());
   std::size_t moved = 0;
   for (Point_3& junction : curves.junctions) {
     bool near = false;
@@ -241,7 +241,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   {
     internal::Phase_timer timer(stats.phase_seconds[3]);
     internal::Curve_chainer<GT>(chaining).run(curves);
-    internal::keep_junctions_on_surface(pts, candidates, stats.neighbor_radius, curves);
+    internal::keep_junctions_on_surface<ConcurrencyTag>(pts, candidates, stats.neighbor_radius, curves);
   }
   if (!progress.report(1.0)) return interrupted();
 

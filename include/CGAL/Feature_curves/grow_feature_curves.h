@@ -8,15 +8,20 @@
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/internal/Crease_locator.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
+#include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/for_each.h>
 #include <CGAL/tags.h>
-#include <CGAL/Feature_curves/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_invoke.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -193,7 +198,7 @@ void locate_on_crests(const std::vector<typename GeomTraits::Point_3>& points,
                       Feature_curve_network<GeomTraits>& network)
 {
   typedef typename GeomTraits::Vector_3 Vector_3;
-  const Crease_locator<GeomTraits> locator(points, curvatures, neighbor_radius);
+  const Crease_locator<GeomTraits> locator(points, curvatures, neighbor_radius, ConcurrencyTag());
   const auto original = network.polylines;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices; // (curve, vertex)
   for (std::size_t c = 0; c < original.size(); ++c)
@@ -215,10 +220,27 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
             const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
             const std::vector<Feature_type>& features, double neighbor_radius)
 {
-  Feature_curve_network<GeomTraits> network;
-  Curve_grower<GeomTraits> grower(points, curvatures, features, neighbor_radius);
-  grower.grow(Feature_type::RIDGE, network);
-  grower.grow(Feature_type::VALLEY, network);
+  // A point is a ridge or a valley point, never both, so the two kinds grow
+  // apart (at once with Parallel_tag), each with its own marks; ridges are
+  // listed first either way.
+  Feature_curve_network<GeomTraits> network, valleys;
+  auto grow = [&](Feature_type type, Feature_curve_network<GeomTraits>& out) {
+    Curve_grower<GeomTraits>(points, curvatures, features, neighbor_radius).grow(type, out);
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+    tbb::parallel_invoke([&] { grow(Feature_type::RIDGE, network); },
+                         [&] { grow(Feature_type::VALLEY, valleys); });
+  else
+#endif
+  {
+    grow(Feature_type::RIDGE, network);
+    grow(Feature_type::VALLEY, valleys);
+  }
+  for (std::size_t c = 0; c < valleys.polylines.size(); ++c) {
+    network.polylines.push_back(std::move(valleys.polylines[c]));
+    network.types.push_back(valleys.types[c]);
+  }
   locate_on_crests<ConcurrencyTag>(points, curvatures, neighbor_radius, network);
   network.statistics.grown_polylines = network.polylines.size();
   return network;

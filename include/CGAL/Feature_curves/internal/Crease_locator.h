@@ -34,9 +34,13 @@ public:
   typedef typename GeomTraits::Point_3 Point_3;
   typedef typename GeomTraits::Vector_3 Vector_3;
 
+  // With Parallel_tag its grid of the whole cloud is built in parallel.
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
   Crease_locator(const std::vector<Point_3>& points,
-                 const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double radius)
-    : m_points(points), m_curvatures(curvatures), m_radius(radius), m_grid(points, all_indices(points.size()), radius)
+                 const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double radius,
+                 ConcurrencyTag tag = ConcurrencyTag())
+    : m_points(points), m_curvatures(curvatures), m_radius(radius),
+      m_grid(points, all_indices(points.size()), radius, tag)
   {}
 
   // The crest point near `vertex` for a curve of direction `tangent` (unit)

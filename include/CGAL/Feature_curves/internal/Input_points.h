@@ -19,6 +19,7 @@
 #include <numeric>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -108,25 +109,31 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
   // One sort both groups the duplicates and puts the distinct points in
   // spatial order (along a Morton curve), so that neighbours in space are
   // mostly neighbours in memory for every later phase.
-  std::vector<std::uint64_t> key = morton_keys(points);
-  std::vector<std::uint32_t> order(points.size());
-  std::iota(order.begin(), order.end(), 0u);
-  auto less = [&](std::uint32_t a, std::uint32_t b) {
-    if (key[a] != key[b]) return key[a] < key[b];
-    const Point_3 &p = points[a], &q = points[b];
+  // (key, index) pairs, sorted in place: the keys are read from the array
+  // being sorted, not looked up through the indices.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  {
+    const std::vector<std::uint64_t> key = morton_keys(points);
+    for (std::size_t i = 0; i < points.size(); ++i) keyed[i] = {key[i], std::uint32_t(i)};
+  }
+  auto less = [&](const std::pair<std::uint64_t, std::uint32_t>& a, const std::pair<std::uint64_t, std::uint32_t>& b) {
+    if (a.first != b.first) return a.first < b.first;
+    const Point_3 &p = points[a.second], &q = points[b.second];
     if (p.x() != q.x()) return p.x() < q.x();
     if (p.y() != q.y()) return p.y() < q.y();
     if (p.z() != q.z()) return p.z() < q.z();
-    return a < b;
+    return a.second < b.second;
   };
 #ifdef CGAL_LINKED_WITH_TBB
   if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-    tbb::parallel_sort(order.begin(), order.end(), less);
+    tbb::parallel_sort(keyed.begin(), keyed.end(), less);
   else
 #endif
-    std::sort(order.begin(), order.end(), less);
-  key.clear();
-  key.shrink_to_fit();
+    std::sort(keyed.begin(), keyed.end(), less);
+  std::vector<std::uint32_t> order(points.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
+  keyed.clear();
+  keyed.shrink_to_fit();
 
   Input_points<GeomTraits> result;
   result.unique_index.resize(points.size());

@@ -5,7 +5,13 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_POINT_GRID_H
 
 #include <CGAL/Kernel/global_functions.h>
+#include <CGAL/for_each.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -25,8 +31,12 @@ public:
   typedef typename GeomTraits::FT FT;
   typedef typename GeomTraits::Point_3 Point_3;
 
-  // `members` are indices into `points`; `cell_size` is the typical query radius.
-  Point_grid(const std::vector<Point_3>& points, std::vector<std::uint32_t> members, FT cell_size)
+  // `members` are indices into `points`; `cell_size` is the typical query
+  // radius.  With Parallel_tag the keys are computed and sorted in parallel
+  // (the same grid).
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  Point_grid(const std::vector<Point_3>& points, std::vector<std::uint32_t> members, FT cell_size,
+             ConcurrencyTag = ConcurrencyTag())
     : m_points(points), m_members(std::move(members))
   {
     if (m_members.empty()) return;
@@ -46,15 +56,24 @@ public:
     for (int a = 0; a < 3; ++a)
       m_last_cell[a] = std::min<std::int64_t>(max_cell, std::int64_t((hi[a] - lo[a]) / m_cell));
 
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
-    keyed.reserve(m_members.size());
-    for (std::uint32_t i : m_members) keyed.emplace_back(key_of(cell_of(m_points[i])), i);
-    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m_members.size());
+    CGAL::for_each<ConcurrencyTag>(m_members, [&](const std::uint32_t& i) {
+      keyed[std::size_t(&i - m_members.data())] = {key_of(cell_of(m_points[i])), i};
+      return true;
+    });
+    sort_keys(keyed, ConcurrencyTag());
+    // One entry per cell, not one look-up per member: on a grid of the whole
+    // cloud (the crest locator's) the look-ups cost more than the sort.
+    std::size_t cells = 0;
+    for (std::size_t j = 0; j < keyed.size(); ++j) cells += j == 0 || keyed[j].first != keyed[j - 1].first;
+    m_cells.reserve(cells);
+    std::uint32_t first = 0;
     for (std::size_t j = 0; j < keyed.size(); ++j) {
       m_members[j] = keyed[j].second;
-      auto& range = m_cells[keyed[j].first];
-      if (range.second == 0) range.first = std::uint32_t(j);
-      range.second = std::uint32_t(j + 1);
+      if (j + 1 == keyed.size() || keyed[j + 1].first != keyed[j].first) {
+        m_cells.emplace(keyed[j].first, std::make_pair(first, std::uint32_t(j + 1)));
+        first = std::uint32_t(j + 1);
+      }
     }
   }
 
@@ -93,6 +112,18 @@ public:
   }
 
 private:
+  typedef std::vector<std::pair<std::uint64_t, std::uint32_t>> Keyed;
+
+  static void sort_keys(Keyed& keyed, CGAL::Sequential_tag) { std::sort(keyed.begin(), keyed.end()); }
+  static void sort_keys(Keyed& keyed, CGAL::Parallel_tag)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::parallel_sort(keyed.begin(), keyed.end());
+#else
+    std::sort(keyed.begin(), keyed.end());
+#endif
+  }
+
   static constexpr std::int64_t max_cell = (std::int64_t(1) << 21) - 1;
 
   double coordinate(std::uint32_t i, int a) const { return CGAL::to_double(m_points[i][a]); }

@@ -138,7 +138,9 @@ minimum_spanning_forest(std::size_t n, std::vector<std::uint64_t> edges, const E
     }
   };
   const std::size_t block = 16384;
-  std::vector<std::uint32_t> blocks;
+  std::vector<std::uint32_t> blocks, blocks_of_points((n + block - 1) / block), roots(n);
+  std::iota(blocks_of_points.begin(), blocks_of_points.end(), 0u);
+  std::iota(roots.begin(), roots.end(), 0u);
   while (!edges.empty()) {
     blocks.resize((edges.size() + block - 1) / block);
     std::iota(blocks.begin(), blocks.end(), 0u);
@@ -153,8 +155,7 @@ minimum_spanning_forest(std::size_t n, std::vector<std::uint64_t> edges, const E
       return true;
     });
     // Components in index order; an edge chosen by both its components joins once.
-    for (std::uint32_t c = 0; c < n; ++c) {
-      if (component[c] != c) continue;
+    for (std::uint32_t c : roots) {
       const std::uint64_t chosen = lightest[c].exchange(no_edge, std::memory_order_relaxed);
       if (chosen == no_edge) continue;
       const auto [u, v] = ends_of(chosen);
@@ -165,7 +166,15 @@ minimum_spanning_forest(std::size_t n, std::vector<std::uint64_t> edges, const E
       size[ru] += size[rv];
       forest.emplace_back(u, v);
     }
-    for (std::uint32_t i = 0; i < n; ++i) component[i] = find(i);
+    // Every point's label is the root of an old component: point the old
+    // roots straight at the new ones, then relabel the points in parallel.
+    for (std::uint32_t c : roots) parent[c] = find(c);
+    roots.erase(std::remove_if(roots.begin(), roots.end(), [&](std::uint32_t c) { return parent[c] != c; }),
+                roots.end());
+    CGAL::for_each<ConcurrencyTag>(blocks_of_points, [&](std::uint32_t b) {
+      for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) component[i] = parent[component[i]];
+      return true;
+    });
     // Drops the edges inside a component: each block in place, in parallel,
     // then the blocks moved together.
     std::vector<std::size_t> kept(blocks.size());
