@@ -5,6 +5,7 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
 
 #include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Feature_curves/internal/Default_init_allocator.h>
 #include <CGAL/Feature_curves/internal/Kd_tree.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/for_each.h>
@@ -34,7 +35,8 @@ public:
   bool build(const std::vector<Point_3>& points, std::size_t k, Progress& progress)
   {
     m_k = std::min(k, points.size());
-    m_indices.assign(points.size() * m_k, 0);
+    m_indices.clear();
+    m_indices.resize(points.size() * m_k); // filled below, in parallel with Parallel_tag
     return for_each_row<ConcurrencyTag>(points, m_k, progress, [&](std::uint32_t i, const std::uint32_t* row) {
       std::copy(row, row + m_k, &m_indices[std::size_t(i) * m_k]);
     });
@@ -99,7 +101,7 @@ public:
 
 private:
   std::size_t m_k = 0;
-  std::vector<std::uint32_t> m_indices;
+  Uninitialized_vector<std::uint32_t> m_indices;
 };
 
 } // namespace internal

@@ -17,6 +17,7 @@
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H
 #define CGAL_FEATURE_CURVES_INTERNAL_ORIENT_NORMALS_H
 
+#include <CGAL/Feature_curves/internal/Default_init_allocator.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/for_each.h>
 #include <CGAL/tags.h>
@@ -56,7 +57,7 @@ double normal_agreement(const Point_3& p, const Point_3& q, const Vector_3& ni, 
 // bits order as they do, and e breaks ties, so that the packed values order
 // the edges totally, and the minimum spanning forest is unique.
 template <class ConcurrencyTag, class GeomTraits, class NormalOf>
-std::vector<std::uint64_t> weighted_tree_edges(const std::vector<typename GeomTraits::Point_3>& points,
+Uninitialized_vector<std::uint64_t> weighted_tree_edges(const std::vector<typename GeomTraits::Point_3>& points,
                                                const Neighbor_graph<GeomTraits>& graph, std::size_t degree,
                                                unsigned slot_bits,
                                                const NormalOf& normal_of, const std::vector<char>& has_normal)
@@ -91,7 +92,7 @@ std::vector<std::uint64_t> weighted_tree_edges(const std::vector<typename GeomTr
     return true;
   });
   std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  std::vector<std::uint64_t> edges(offset[chunks]);
+  Uninitialized_vector<std::uint64_t> edges(offset[chunks]); // every entry written below
   CGAL::for_each<ConcurrencyTag>(all_chunks, [&](std::uint32_t c) {
     std::size_t out = offset[c];
     for (std::uint32_t i = std::uint32_t(c * chunk); i < std::min(n, (c + 1) * chunk); ++i)
@@ -118,7 +119,7 @@ std::vector<std::uint64_t> weighted_tree_edges(const std::vector<typename GeomTr
 // forest as pairs of points; `component` receives each point's component.
 template <class ConcurrencyTag, class EndsOf>
 std::vector<std::pair<std::uint32_t, std::uint32_t>>
-minimum_spanning_forest(std::size_t n, std::vector<std::uint64_t> edges, const EndsOf& ends_of,
+minimum_spanning_forest(std::size_t n, Uninitialized_vector<std::uint64_t> edges, const EndsOf& ends_of,
                         std::vector<std::uint32_t>& component)
 {
   constexpr std::uint64_t no_edge = std::numeric_limits<std::uint64_t>::max();
