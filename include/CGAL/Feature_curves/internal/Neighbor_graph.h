@@ -73,29 +73,29 @@ public:
   // The average, over all points, of the distances to their `count` nearest
   // other points and to themselves (zero), as
   // `CGAL::compute_average_spacing(points, count)` defines it (for k > count).
-  // Summed by blocks in a fixed order: the same value with either tag.
+  // The terms are computed in parallel with Parallel_tag, and summed in
+  // index order: the same value, to the last bit, with either tag and as
+  // before the terms were parallel (the curves are sensitive to it).
   template <class ConcurrencyTag = CGAL::Sequential_tag>
   FT average_spacing(const std::vector<Point_3>& points, std::size_t count = 6) const
   {
     count = std::min(count, m_k - 1);
     if (count < 1) return FT(0);
+    Uninitialized_vector<double> terms(size());
     constexpr std::size_t block = 4096;
     std::vector<std::uint32_t> blocks((size() + block - 1) / block);
-    std::vector<double> sums(blocks.size(), 0.0);
     for (std::uint32_t b = 0; b < blocks.size(); ++b) blocks[b] = b;
     CGAL::for_each<ConcurrencyTag>(blocks, [&](std::uint32_t b) {
-      double sum = 0;
       for (std::size_t i = b * block; i < std::min(size(), (b + 1) * block); ++i) {
         double row = 0;
         for (std::size_t j = 1; j <= count; ++j)
           row += std::sqrt(CGAL::to_double((points[i] - points[neighbors(i)[j]]).squared_length()));
-        sum += row / double(count + 1);
+        terms[i] = row / double(count + 1);
       }
-      sums[b] = sum;
       return true;
     });
     double sum = 0;
-    for (double s : sums) sum += s;
+    for (double t : terms) sum += t;
     return FT(sum / double(size()));
   }
 
