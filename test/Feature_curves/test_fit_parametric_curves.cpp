@@ -1,7 +1,6 @@
 // Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
 // an arc, a helix and a sine wave recover their type and parameters; a sharp
-// corner splits a polyline into two lines; a line running tangentially into an
-// arc is split into a line and an arc where the curvature changes; junctions stay junctions (bitwise
+// corner splits a polyline into two lines; junctions stay junctions (bitwise
 // identical end points); a closed square opens at its corners; the cube of
 // detect_feature_curves() gives 12 lines meeting in 8 corners; fandisk's
 // straight and circular creases are typed as lines and arcs; sampling back;
@@ -167,13 +166,6 @@ void print_segment(const char* name, const Parametric_segment& seg)
     std::cout << ", radius " << seg.radius << ", angle " << degrees(seg.angle) << " deg";
   if (seg.type == Curve_type::CUBIC_BSPLINE) std::cout << ", " << seg.control_points.size() << " control points";
   std::cout << "\n";
-}
-
-// The unit tangent of a segment at parameter t (0 or 1), by a finite difference.
-Vector_3 tangent_at(const Parametric_segment& seg, double t)
-{
-  const double h = 1e-4;
-  return t < 0.5 ? unit(seg.point(h) - seg.point(0)) : unit(seg.point(1) - seg.point(1 - h));
 }
 
 } // namespace
@@ -428,65 +420,6 @@ TEST(FitParametricCurvesCorners, SharpCornerSplitsIntoTwoLines)
   EXPECT_LE(last.fitting_error, net.tolerance);
 }
 
-// A crease that runs straight into a circular arc tangentially (a fillet)
-// has no corner, and as a whole only a spline fits it: it is split where the
-// curvature changes.  A noisy line of length 1.5 (30 s) along e1 in a tilted
-// plane, continued without a turn by an arc of radius 1 (20 s) over 90
-// degrees: one LINE and one CIRCULAR_ARC, the arc's radius within 0.5 s of 1
-// and its center within 0.5 s, the line within 1 degree of e1, meeting
-// (bitwise) at a junction within 1 s of the tangent point, their tangents
-// there within 3 degrees.  Then a line, a quarter of a circle of radius 0.5
-// (10 s) and a line: LINE, CIRCULAR_ARC, LINE, the arc's radius within 0.25 s.
-TEST(FitParametricCurvesCorners, LineIntoTangentArcSplitsWhereTheCurvatureChanges)
-{
-  const Frame f = tilted_frame();
-  const Point_3 start(0.2, -0.1, 0.3), touch = start + 1.5 * f.e1;
-  const Point_3 center = touch + 1.0 * f.e2; // the arc turns counterclockwise around n
-  Polyline p = straight_polyline(start, touch, s);
-  const Polyline arc = arc_polyline(center, 1.0, f, -pi / 2, 0);
-  p.insert(p.end(), arc.begin() + 1, arc.end());
-  const Parametric_network net = fit({noisy(p, 12)});
-  ASSERT_EQ(net.size(), 2u);
-  const Parametric_segment &line = net.segments[0], &circle = net.segments[1];
-  print_segment("line into arc, line", line);
-  print_segment("line into arc, arc", circle);
-  ASSERT_EQ(line.type, Curve_type::LINE);
-  ASSERT_EQ(circle.type, Curve_type::CIRCULAR_ARC);
-  ASSERT_EQ(net.junctions.size(), 1u);
-  std::cout << "[ measured ] line into arc: radius error " << std::abs(circle.radius - 1.0) / s << " s, center error "
-            << distance(circle.center, center) / s << " s, junction " << distance(net.junctions[0], touch) / s
-            << " s from the tangent point, tangents " << vector_angle(tangent_at(line, 1), tangent_at(circle, 0))
-            << " deg apart, arc angle " << degrees(circle.angle) << " deg\n";
-  EXPECT_LT(std::abs(circle.radius - 1.0), 0.5 * s);
-  EXPECT_LT(distance(circle.center, center), 0.5 * s);
-  EXPECT_LT(line_angle(line.target - line.source, f.e1), 1.0);
-  EXPECT_NEAR(degrees(circle.angle), 90.0, 3.0);
-  EXPECT_EQ(line.target_junction, 0u);
-  EXPECT_EQ(circle.source_junction, 0u);
-  EXPECT_TRUE(bitwise_equal(line.target, circle.source));
-  EXPECT_LT(distance(net.junctions[0], touch), 1.0 * s);
-  EXPECT_LT(vector_angle(tangent_at(line, 1), tangent_at(circle, 0)), 3.0);
-  for (const Parametric_segment& seg : net.segments) EXPECT_LE(seg.fitting_error, net.tolerance);
-
-  // Line, fillet of radius 0.5, line (the second line along e2).
-  const Point_3 corner_center = touch + 0.5 * f.e2, out = corner_center + 0.5 * f.e1;
-  Polyline q = straight_polyline(start, touch, s);
-  const Polyline fillet = arc_polyline(corner_center, 0.5, f, -pi / 2, 0);
-  q.insert(q.end(), fillet.begin() + 1, fillet.end());
-  const Polyline second = straight_polyline(out, out + 1.5 * f.e2, s);
-  q.insert(q.end(), second.begin() + 1, second.end());
-  const Parametric_network filleted = fit({noisy(q, 13)});
-  ASSERT_EQ(filleted.size(), 3u);
-  for (const Parametric_segment& seg : filleted.segments) print_segment("fillet", seg);
-  EXPECT_EQ(filleted.segments[0].type, Curve_type::LINE);
-  ASSERT_EQ(filleted.segments[1].type, Curve_type::CIRCULAR_ARC);
-  EXPECT_EQ(filleted.segments[2].type, Curve_type::LINE);
-  EXPECT_LT(std::abs(filleted.segments[1].radius - 0.5), 0.25 * s);
-  EXPECT_LT(line_angle(filleted.segments[2].target - filleted.segments[2].source, f.e2), 1.0);
-  EXPECT_LT(distance(filleted.junctions[filleted.segments[1].source_junction], touch), 1.0 * s);
-  EXPECT_LT(distance(filleted.junctions[filleted.segments[1].target_junction], out), 1.0 * s);
-}
-
 // Three polylines of three types ending at one identical point (a line, an
 // arc and a helix-like spline), their shared end displaced by 0.6 s from the
 // true meeting point: three segments whose ends there are bitwise identical,
@@ -721,16 +654,14 @@ TEST(FitParametricCurvesCube, TwelveLinesMeetInEightCorners)
 // samples (every s / 4, within 4 s of the truth) are nearest to, and is
 // typed right when it is a LINE on a line or a CIRCULAR_ARC on an arc; samples
 // nearer to the facet edges that the evaluation ignores (10-30 degrees) do
-// not vote.  Measured: 35 creases -> 64 true pieces (33 lines, 31 arcs); 45
-// segments (23 lines, 20 arcs, 2 B-splines), all on the truth, 38 typed right
-// (0.84; threshold 0.75): 20 of the 23 on lines, 18 of the 22 on arcs.  Before
-// the splits where the curvature changes and the arcs that beat lines at the
-// noise level: 38 segments (22 lines, 10 arcs, 6 B-splines), 26 right (0.68),
-// 17 of 20 on lines, 9 of 18 on arcs, most others B-splines over a line and
-// the arc it runs into tangentially, or lines on gentle arcs.  Counting a line
-// on an arc within the tolerance of its chord as right too ("lenient"): 41
-// (0.91; threshold 0.85).  Both rates are asserted, and lines and arcs among
-// the right ones.
+// not vote.  Measured: 35 creases -> 64 true pieces (33 lines, 31 arcs); 38
+// segments (22 lines, 10 arcs, 6 B-splines), all on the truth, 26 typed right
+// (0.68; threshold 0.6): 17 of the 20 on lines, 9 of the 18 on arcs.  Most of
+// the others are B-splines over a line and the arc it runs into tangentially
+// (the fit splits at corners only), and lines on gentle arcs that stay within
+// about the tolerance of their chord.  Counting a line on an arc within the
+// tolerance of its chord as right too ("lenient"): 29 (0.76; threshold 0.7).
+// Both rates are asserted, and lines and arcs among the right ones.
 TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
 {
   namespace FE = feature_curves_evaluation;
@@ -798,21 +729,19 @@ TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
   ASSERT_GE(true_kinds[0], 10u); // the classifier sees both kinds in the truth
   ASSERT_GE(true_kinds[1], 10u);
   ASSERT_GE(typing.counted, 20u);
-  EXPECT_GE(typing.share(), 0.75);
-  EXPECT_GE(typing.lenient_share(), 0.85);
+  EXPECT_GE(typing.share(), 0.6);
+  EXPECT_GE(typing.lenient_share(), 0.7);
   EXPECT_GE(typing.right[0], 1u) << "no crease typed as a line";
   EXPECT_GE(typing.right[1], 1u) << "no crease typed as an arc";
-  EXPECT_GE(typing.right[0], 16u); // measured 20 of 23
-  EXPECT_GE(typing.right[1], 14u); // measured 18 of 22
+  EXPECT_GE(typing.right[0], 12u); // measured 17 of 20
+  EXPECT_GE(typing.right[1], 6u);  // measured 9 of 18
 }
 
 // ---------------------------------------------------------------------------
 // The named parameters are read.
 
-// A corner angle above the corner's 90 degrees makes the corner no corner:
-// the polyline is not split into two lines meeting at it, and where it is
-// split (where a small arc rounds the corner) the segments meet within 20
-// degrees of tangentially; a tolerance of 100 s makes the arc of radius 1.5 a line.
+// A corner angle above the corner's 90 degrees keeps the polyline whole (and
+// then it is no line); a tolerance of 100 s makes the arc of radius 1.5 a line.
 TEST(FitParametricCurvesParameters, CornerAngleAndToleranceAreUsed)
 {
   const Point_3 a(0, 0, 0), corner(1.5, 0, 0), b(1.5, 1.5, 0.0);
@@ -821,12 +750,9 @@ TEST(FitParametricCurvesParameters, CornerAngleAndToleranceAreUsed)
   p.insert(p.end(), second.begin() + 1, second.end());
   const Network bent = make_network({noisy(p, 6)});
   const Parametric_network whole = FC::fit_parametric_curves(bent, s, FP::corner_angle(120.0));
-  ASSERT_GE(whole.size(), 1u);
-  EXPECT_FALSE(whole.size() == 2 && whole.segments[0].type == Curve_type::LINE &&
-               whole.segments[1].type == Curve_type::LINE);
-  EXPECT_FALSE(whole.size() == 1 && whole.segments[0].type == Curve_type::LINE);
-  for (std::size_t k = 1; k < whole.size(); ++k)
-    EXPECT_LT(vector_angle(tangent_at(whole.segments[k - 1], 1), tangent_at(whole.segments[k], 0)), 20.0);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_NE(whole.segments[0].type, Curve_type::LINE);
+  EXPECT_TRUE(whole.junctions.empty());
   EXPECT_EQ(FC::fit_parametric_curves(bent, s, FP::corner_angle(std::optional<double>())).size(), 2u);
 
   const Frame f = tilted_frame();
