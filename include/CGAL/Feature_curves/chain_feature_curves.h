@@ -639,10 +639,11 @@ private:
       merged_away[b] = 1;
       list.clear();
       // a's far end is now its front, b's far end its back.
-      for (const auto& [far, from, now_back] : {std::make_tuple(a_far, a, false), std::make_tuple(b_far, b, true)}) {
+      for (const auto& [far, was, now] : {std::make_tuple(a_far, Curve_end(a, !a_back), Curve_end(a, false)),
+                                          std::make_tuple(b_far, Curve_end(b, !b_back), Curve_end(a, true))}) {
         auto& ends = ends_at[far];
         for (Curve_end& e : ends)
-          if (e.first == from && e.second == (from == a ? !a_back : !b_back)) e = Curve_end(a, now_back);
+          if (e == was) e = now;
         std::sort(ends.begin(), ends.end());
         pending.insert(far);
       }

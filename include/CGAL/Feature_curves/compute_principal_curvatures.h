@@ -7,6 +7,7 @@
 #include <CGAL/Feature_curves/internal/Default_parameters.h>
 #include <CGAL/Feature_curves/internal/Input_points.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/Feature_curves/internal/Quadric_jet_fitter.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
@@ -205,12 +206,10 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
   if (k <= 6) return 0;
   Fit_settings quadric;
   const std::size_t step = std::max<std::size_t>(1, points.size() / 4000);
-  std::vector<std::uint32_t> sampled;
-  for (std::size_t i = 0; i < points.size(); i += step) sampled.push_back(std::uint32_t(i));
-  std::vector<double> residuals(sampled.size(), -1.0); // -1: no fit
-  CGAL::for_each<ConcurrencyTag>(sampled, [&](const std::uint32_t& i) {
-    fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, quadric, &residuals[std::size_t(&i - sampled.data())]);
-    return true;
+  std::vector<double> residuals((points.size() + step - 1) / step, -1.0); // sample s is point s * step; -1: no fit
+  for_each_block<ConcurrencyTag>(residuals.size(), 64, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s)
+      fit_jet_at<GeomTraits>(graph.neighbors(s * step), points, k, quadric, &residuals[s]);
   });
   residuals.erase(std::remove_if(residuals.begin(), residuals.end(), [](double r) { return !(r >= 0); }),
                   residuals.end());

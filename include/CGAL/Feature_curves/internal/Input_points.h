@@ -5,12 +5,9 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_INPUT_POINTS_H
 
 #include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -124,12 +121,7 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
     if (p.z() != q.z()) return p.z() < q.z();
     return a.second < b.second;
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-    tbb::parallel_sort(keyed.begin(), keyed.end(), less);
-  else
-#endif
-    std::sort(keyed.begin(), keyed.end(), less);
+  sort_with<ConcurrencyTag>(keyed.begin(), keyed.end(), less);
   std::vector<std::uint32_t> order(points.size());
   for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
   keyed.clear();

@@ -8,7 +8,7 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
 
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
-#include <CGAL/for_each.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
 
@@ -45,15 +45,19 @@ public:
     const std::size_t n = points.size();
     m_coordinates.resize(n);
     m_order.resize(n);
-    for_each_block<ConcurrencyTag>(n, [&](std::size_t i) {
-      m_coordinates[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()),
-                          CGAL::to_double(points[i].z())};
-      m_order[i] = std::uint32_t(i);
+    for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        m_coordinates[i] = {CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()),
+                            CGAL::to_double(points[i].z())};
+        m_order[i] = std::uint32_t(i);
+      }
     });
     if (n > 0) m_nodes = build_subtree<ConcurrencyTag>(0, std::uint32_t(n));
     // Leaf points stored in tree order, for locality.
     m_sorted.resize(n);
-    for_each_block<ConcurrencyTag>(n, [&](std::size_t i) { m_sorted[i] = m_coordinates[m_order[i]]; });
+    for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) m_sorted[i] = m_coordinates[m_order[i]];
+    });
     m_coordinates.clear();
     m_coordinates.shrink_to_fit();
   }
@@ -79,19 +83,6 @@ public:
 
 private:
   typedef Uninitialized_vector<std::array<double, 3>> Coordinates;
-
-  // f(i) for i in [0, n), by blocks, in parallel with Parallel_tag.
-  template <class ConcurrencyTag, class F>
-  static void for_each_block(std::size_t n, const F& f)
-  {
-    constexpr std::size_t block = 16384;
-    std::vector<std::uint32_t> blocks((n + block - 1) / block);
-    std::iota(blocks.begin(), blocks.end(), 0u);
-    CGAL::for_each<ConcurrencyTag>(blocks, [&](std::uint32_t b) {
-      for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) f(i);
-      return true;
-    });
-  }
 
   static constexpr std::uint32_t leaf_size = 12;
   static constexpr std::uint32_t no_child = std::numeric_limits<std::uint32_t>::max();

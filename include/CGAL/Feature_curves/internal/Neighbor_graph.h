@@ -7,6 +7,7 @@
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
 #include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/for_each.h>
 
@@ -82,17 +83,13 @@ public:
     count = std::min(count, m_k - 1);
     if (count < 1) return FT(0);
     Uninitialized_vector<double> terms(size());
-    constexpr std::size_t block = 4096;
-    std::vector<std::uint32_t> blocks((size() + block - 1) / block);
-    for (std::uint32_t b = 0; b < blocks.size(); ++b) blocks[b] = b;
-    CGAL::for_each<ConcurrencyTag>(blocks, [&](std::uint32_t b) {
-      for (std::size_t i = b * block; i < std::min(size(), (b + 1) * block); ++i) {
+    for_each_block<ConcurrencyTag>(size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
         double row = 0;
         for (std::size_t j = 1; j <= count; ++j)
           row += std::sqrt(CGAL::to_double((points[i] - points[neighbors(i)[j]]).squared_length()));
         terms[i] = row / double(count + 1);
       }
-      return true;
     });
     double sum = 0;
     for (double t : terms) sum += t;

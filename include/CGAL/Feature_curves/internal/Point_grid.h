@@ -5,18 +5,15 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_POINT_GRID_H
 
 #include <CGAL/Kernel/global_functions.h>
-#include <CGAL/for_each.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -57,11 +54,10 @@ public:
       m_last_cell[a] = std::min<std::int64_t>(max_cell, std::int64_t((hi[a] - lo[a]) / m_cell));
 
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m_members.size());
-    CGAL::for_each<ConcurrencyTag>(m_members, [&](const std::uint32_t& i) {
-      keyed[std::size_t(&i - m_members.data())] = {key_of(cell_of(m_points[i])), i};
-      return true;
+    for_each_block<ConcurrencyTag>(m_members.size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t j = begin; j < end; ++j) keyed[j] = {key_of(cell_of(m_points[m_members[j]])), m_members[j]};
     });
-    sort_keys(keyed, ConcurrencyTag());
+    sort_with<ConcurrencyTag>(keyed.begin(), keyed.end(), std::less<std::pair<std::uint64_t, std::uint32_t>>());
     // One entry per cell, not one look-up per member: on a grid of the whole
     // cloud (the crest locator's) the look-ups cost more than the sort.
     std::size_t cells = 0;
@@ -112,18 +108,6 @@ public:
   }
 
 private:
-  typedef std::vector<std::pair<std::uint64_t, std::uint32_t>> Keyed;
-
-  static void sort_keys(Keyed& keyed, CGAL::Sequential_tag) { std::sort(keyed.begin(), keyed.end()); }
-  static void sort_keys(Keyed& keyed, CGAL::Parallel_tag)
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    tbb::parallel_sort(keyed.begin(), keyed.end());
-#else
-    std::sort(keyed.begin(), keyed.end());
-#endif
-  }
-
   static constexpr std::int64_t max_cell = (std::int64_t(1) << 21) - 1;
 
   double coordinate(std::uint32_t i, int a) const { return CGAL::to_double(m_points[i][a]); }

@@ -19,6 +19,7 @@
 
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/for_each.h>
 #include <CGAL/tags.h>
 
@@ -139,8 +140,7 @@ minimum_spanning_forest(std::size_t n, Uninitialized_vector<std::uint64_t> edges
     }
   };
   const std::size_t block = 16384;
-  std::vector<std::uint32_t> blocks, blocks_of_points((n + block - 1) / block), roots(n);
-  std::iota(blocks_of_points.begin(), blocks_of_points.end(), 0u);
+  std::vector<std::uint32_t> blocks, roots(n);
   std::iota(roots.begin(), roots.end(), 0u);
   while (!edges.empty()) {
     blocks.resize((edges.size() + block - 1) / block);
@@ -172,9 +172,8 @@ minimum_spanning_forest(std::size_t n, Uninitialized_vector<std::uint64_t> edges
     for (std::uint32_t c : roots) parent[c] = find(c);
     roots.erase(std::remove_if(roots.begin(), roots.end(), [&](std::uint32_t c) { return parent[c] != c; }),
                 roots.end());
-    CGAL::for_each<ConcurrencyTag>(blocks_of_points, [&](std::uint32_t b) {
-      for (std::size_t i = b * block; i < std::min(n, (b + 1) * block); ++i) component[i] = parent[component[i]];
-      return true;
+    for_each_block<ConcurrencyTag>(n, block, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) component[i] = parent[component[i]];
     });
     // Drops the edges inside a component: each block in place, in parallel,
     // then the blocks moved together.

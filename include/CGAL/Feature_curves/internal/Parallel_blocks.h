@@ -1,0 +1,55 @@
+// The two parallel building blocks the phases share: a loop over [0, n) cut
+// into fixed blocks, and a sort, each run in parallel with Parallel_tag and
+// giving the same result with either tag.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
+#define CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
+
+#include <CGAL/for_each.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
+
+#include <algorithm>
+#include <cstdint>
+#include <numeric>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+// f(begin, end) for the blocks [b * block, min(n, (b + 1) * block)), at once
+// with Parallel_tag.
+template <class ConcurrencyTag, class F>
+void for_each_block(std::size_t n, std::size_t block, const F& f)
+{
+  std::vector<std::uint32_t> blocks((n + block - 1) / block);
+  std::iota(blocks.begin(), blocks.end(), 0u);
+  CGAL::for_each<ConcurrencyTag>(blocks, [&](std::uint32_t b) {
+    f(b * block, std::min(n, (b + 1) * block));
+    return true;
+  });
+}
+
+// std::sort, or tbb::parallel_sort with Parallel_tag: the same order when
+// `less` is a total order.
+template <class ConcurrencyTag, class Iterator, class Less>
+void sort_with(Iterator first, Iterator last, const Less& less)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_sort(first, last, less);
+    return;
+  }
+#endif
+  std::sort(first, last, less);
+}
+
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
