@@ -5,6 +5,7 @@
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
 
 #include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/orient_normals.h>
 
 #include "analytic_surfaces.h"
 
@@ -295,6 +296,51 @@ TEST(NeighborSearch, KdTreeMatchesBruteForceOnPlanesOfEqualCoordinates)
   EXPECT_EQ(mismatches, 0u);
 }
 
+// Orientation on its own: 40 separate small spheres and one large one, each
+// point's true outward normal tilted by up to 0.2 rad and flipped at random.
+// Each sphere is a component of the neighbour graph whose highest point faces
+// +z, i.e. outward, so every normal must come out pointing outward; a wrong
+// parity anywhere on a path of the spanning forest would flip a whole
+// subtree.  The signs must not depend on the concurrency tag.
+template <class Tag>
+std::vector<signed char> orientation_signs(const std::vector<Point_3>& points, const std::vector<Vector_3>& normals)
+{
+  FC::internal::Progress progress;
+  FC::internal::Neighbor_graph<Kernel> graph;
+  graph.template build<Tag>(points, 12, progress);
+  return FC::internal::orient_normals_along_mst<Tag, Kernel>(
+    points, graph, [&](std::uint32_t i) { return normals[i]; });
+}
+
+TEST(OrientNormals, RandomlyFlippedNormalsOfManySpheresAllTurnOutward)
+{
+  std::mt19937 rng(5);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> tilt(-0.1, 0.1);
+  std::vector<Point_3> points;
+  std::vector<Vector_3> outward, given;
+  auto sphere = [&](const Point_3& centre, double radius, int count) {
+    for (int i = 0; i < count; ++i) {
+      Vector_3 d(gauss(rng), gauss(rng), gauss(rng));
+      d = d / length(d);
+      points.push_back(centre + radius * d);
+      outward.push_back(d);
+      Vector_3 n = d + Vector_3(tilt(rng), tilt(rng), tilt(rng));
+      n = n / length(n);
+      given.push_back(rng() % 2 ? n : -n);
+    }
+  };
+  sphere(Point_3(0, 0, 0), 1.0, 20000);
+  for (int s = 0; s < 40; ++s) sphere(Point_3(3.0 + 0.5 * (s % 8), 0.5 * (s / 8), 0), 0.1, 60);
+  const std::vector<signed char> signs = orientation_signs<CGAL::Sequential_tag>(points, given);
+  std::size_t inward = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) inward += signs[i] * (given[i] * outward[i]) < 0;
+  EXPECT_EQ(inward, 0u);
+#ifdef CGAL_LINKED_WITH_TBB
+  EXPECT_TRUE(orientation_signs<CGAL::Parallel_tag>(points, given) == signs);
+#endif
+}
+
 // ---------------------------------------------------------------------------
 // The smooth ridge (the trap: the feature direction is that of the curvature
 // of SMALLER magnitude).
@@ -496,6 +542,33 @@ TEST(ComputePrincipalCurvatures, SequentialCallbackIsNonDecreasingAndStopsHalfWa
 
 // ---------------------------------------------------------------------------
 // Duplicates and degenerate input
+
+// The duplicate merge on its own, over several blocks of its parallel loops:
+// 15,000 distinct points, each given three times in shuffled order, so that
+// groups of copies straddle the block boundaries.  Every input point must map
+// to a distinct point equal to it, and both tags must give the same merge.
+TEST(InputPoints, CopiesAcrossBlocksMergeIntoOneDistinctPoint)
+{
+  const std::vector<Point_3> once = sample_sphere(15000, 1.0, 0.0, 3);
+  std::vector<Point_3> input;
+  for (int copy = 0; copy < 3; ++copy) input.insert(input.end(), once.begin(), once.end());
+  std::shuffle(input.begin(), input.end(), std::mt19937(8));
+  const CGAL::Identity_property_map<Point_3> map;
+  const auto merged = FC::internal::read_input_points<Kernel, CGAL::Sequential_tag>(input, map);
+  ASSERT_EQ(merged.unique_points.size(), once.size());
+  ASSERT_EQ(merged.unique_index.size(), input.size());
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < input.size(); ++i) wrong += merged.unique_points[merged.unique_index[i]] != input[i];
+  EXPECT_EQ(wrong, 0u);
+  std::vector<Point_3> sorted = merged.unique_points;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+#ifdef CGAL_LINKED_WITH_TBB
+  const auto parallel = FC::internal::read_input_points<Kernel, CGAL::Parallel_tag>(input, map);
+  EXPECT_TRUE(parallel.unique_points == merged.unique_points);
+  EXPECT_TRUE(parallel.unique_index == merged.unique_index);
+#endif
+}
 
 // Every point three times, either as three copies of the cloud or as three
 // consecutive copies of each point: each copy gets exactly (bitwise) the

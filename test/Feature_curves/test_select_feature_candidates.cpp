@@ -2,6 +2,7 @@
 // dominant curvature, disabled types, and refused thresholds.
 #include <CGAL/Feature_curves/select_feature_candidates.h>
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
+#include <CGAL/tags.h>
 
 #include "synthetic_shapes.h"
 
@@ -69,6 +70,20 @@ TEST(SelectFeatureCandidates, ThresholdsSelectTheRightPoints)
   for (std::size_t i = 0; i < labels.size(); ++i)
     EXPECT_EQ(int(labels[i]), int(cases()[i].expected)) << "case " << i;
   EXPECT_TRUE(FC::select_feature_candidates(std::vector<Curvatures>(), 0.5, -0.5).empty());
+}
+
+// The cases repeated over several blocks of the parallel loop.
+TEST(SelectFeatureCandidates, ParallelTagLabelsEveryBlockAlike)
+{
+  const std::vector<Case> all = cases();
+  std::vector<Curvatures> curvatures;
+  for (int r = 0; r < 5000; ++r)
+    for (const Case& c : all) curvatures.push_back(c.c);
+  const std::vector<Type> labels = FC::select_feature_candidates<CGAL::Parallel_tag>(curvatures, 0.5, -0.5);
+  ASSERT_EQ(labels.size(), curvatures.size());
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) wrong += labels[i] != all[i % all.size()].expected;
+  EXPECT_EQ(wrong, 0u);
 }
 
 // +infinity finds no ridges, -infinity no valleys; the other type is unchanged.

@@ -227,9 +227,10 @@ void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
                        std::vector<Principal_curvatures<GeomTraits>>& curvatures)
 {
   if (reference != nullptr) {
-    for (std::size_t i = 0; i < curvatures.size(); ++i)
-      if (curvatures[i].valid && curvatures[i].normal * (*reference)[i] < 0)
-        flip_orientation(curvatures[i]);
+    for_each_block<ConcurrencyTag>(curvatures.size(), 16384, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        if (curvatures[i].valid && curvatures[i].normal * (*reference)[i] < 0) flip_orientation(curvatures[i]);
+    });
     return;
   }
   const typename GeomTraits::Vector_3 none(0, 0, 0);
@@ -237,8 +238,10 @@ void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
     return curvatures[i].valid ? curvatures[i].normal : none;
   };
   const std::vector<signed char> sign = orient_normals_along_mst<ConcurrencyTag>(points, graph, normal_of);
-  for (std::size_t i = 0; i < curvatures.size(); ++i)
-    if (sign[i] < 0) flip_orientation(curvatures[i]);
+  for_each_block<ConcurrencyTag>(curvatures.size(), 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (sign[i] < 0) flip_orientation(curvatures[i]);
+  });
 }
 
 // Phase 1 on distinct points: the neighbour graph, the average spacing, the

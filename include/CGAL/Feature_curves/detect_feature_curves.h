@@ -213,7 +213,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
     correlation = internal::Correlation_settings::from(np, omega);
     chaining = internal::Chaining_settings::from(np, omega);
     curvatures = std::move(estimate.curvatures);
-    candidates = select_feature_candidates(curvatures, stats.ridge_threshold, stats.valley_threshold);
+    candidates = select_feature_candidates<ConcurrencyTag>(curvatures, stats.ridge_threshold, stats.valley_threshold);
     for (Feature_type t : candidates) stats.candidates += t != Feature_type::NONE;
   }
 

@@ -4,6 +4,8 @@
 
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
+#include <CGAL/tags.h>
 
 #include <cmath>
 #include <vector>
@@ -21,9 +23,11 @@ namespace Feature_curves {
   \param curvatures the output of `compute_principal_curvatures()`
   \param ridge_threshold positive, or `+infinity` to find no ridges
   \param valley_threshold negative, or `-infinity` to find no valleys
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (the default) or `CGAL::Parallel_tag`; the
+  labels are the same with either.
   \throws Invalid_input_error when a threshold has the wrong sign or is NaN.
 */
-template <class GeomTraits>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class GeomTraits>
 std::vector<Feature_type>
 select_feature_candidates(const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
                           double ridge_threshold, double valley_threshold)
@@ -33,12 +37,14 @@ select_feature_candidates(const std::vector<Principal_curvatures<GeomTraits>>& c
   if (!(valley_threshold < 0))
     throw Invalid_input_error("valley_threshold must be negative (or -infinity to find no valleys)");
   std::vector<Feature_type> labels(curvatures.size(), Feature_type::NONE);
-  for (std::size_t i = 0; i < curvatures.size(); ++i) {
-    if (!curvatures[i].valid) continue;
-    const double k = CGAL::to_double(curvatures[i].feature_curvature());
-    if (k > ridge_threshold) labels[i] = Feature_type::RIDGE;
-    else if (k < valley_threshold) labels[i] = Feature_type::VALLEY;
-  }
+  internal::for_each_block<ConcurrencyTag>(curvatures.size(), 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!curvatures[i].valid) continue;
+      const double k = CGAL::to_double(curvatures[i].feature_curvature());
+      if (k > ridge_threshold) labels[i] = Feature_type::RIDGE;
+      else if (k < valley_threshold) labels[i] = Feature_type::VALLEY;
+    }
+  });
   return labels;
 }
 

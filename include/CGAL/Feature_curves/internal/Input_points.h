@@ -10,6 +10,7 @@
 #include <CGAL/tags.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -46,14 +47,27 @@ bool is_finite_point(const Point_3& p)
 // a translated or rounded copy of a cloud falls into the same cells, hence
 // into the same order, and gives the same curves (the order still breaks
 // ties); within a cell the coordinates decide.
-template <class Point_3>
+template <class ConcurrencyTag, class Point_3>
 std::vector<std::uint64_t> morton_keys(const std::vector<Point_3>& points)
 {
+  // The bounding box, by blocks then over the blocks (min and max are exact:
+  // the same box in any order).
+  const std::size_t block = 16384, blocks = (points.size() + block - 1) / block;
+  std::vector<std::array<double, 6>> boxes(blocks);
+  for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
+    std::array<double, 6> box = {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (std::size_t i = begin; i < end; ++i)
+      for (int a = 0; a < 3; ++a) {
+        box[a] = std::min(box[a], CGAL::to_double(points[i][a]));
+        box[a + 3] = std::max(box[a + 3], CGAL::to_double(points[i][a]));
+      }
+    boxes[begin / block] = box;
+  });
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-  for (const Point_3& p : points)
+  for (const auto& box : boxes)
     for (int a = 0; a < 3; ++a) {
-      lo[a] = std::min(lo[a], CGAL::to_double(p[a]));
-      hi[a] = std::max(hi[a], CGAL::to_double(p[a]));
+      lo[a] = std::min(lo[a], box[a]);
+      hi[a] = std::max(hi[a], box[a + 3]);
     }
   const double cells = double((1u << 10) - 1);
   double scale[3];
@@ -69,15 +83,17 @@ std::vector<std::uint64_t> morton_keys(const std::vector<Point_3>& points)
     return v;
   };
   std::vector<std::uint64_t> keys(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    std::uint64_t key = 0;
-    for (int a = 0; a < 3; ++a) {
-      // min() keeps an overflowing difference (hi - lo beyond DBL_MAX) in range.
-      const double cell = std::min(cells, (CGAL::to_double(points[i][a]) - lo[a]) * scale[a]);
-      key |= spread(std::uint64_t(cell >= 0 ? cell : 0.0)) << a;
+  for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      std::uint64_t key = 0;
+      for (int a = 0; a < 3; ++a) {
+        // min() keeps an overflowing difference (hi - lo beyond DBL_MAX) in range.
+        const double cell = std::min(cells, (CGAL::to_double(points[i][a]) - lo[a]) * scale[a]);
+        key |= spread(std::uint64_t(cell >= 0 ? cell : 0.0)) << a;
+      }
+      keys[i] = key;
     }
-    keys[i] = key;
-  }
+  });
   return keys;
 }
 
@@ -108,10 +124,13 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
   // mostly neighbours in memory for every later phase.
   // (key, index) pairs, sorted in place: the keys are read from the array
   // being sorted, not looked up through the indices.
+  const std::size_t block = 16384;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
   {
-    const std::vector<std::uint64_t> key = morton_keys(points);
-    for (std::size_t i = 0; i < points.size(); ++i) keyed[i] = {key[i], std::uint32_t(i)};
+    const std::vector<std::uint64_t> key = morton_keys<ConcurrencyTag>(points);
+    for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) keyed[i] = {key[i], std::uint32_t(i)};
+    });
   }
   auto less = [&](const std::pair<std::uint64_t, std::uint32_t>& a, const std::pair<std::uint64_t, std::uint32_t>& b) {
     if (a.first != b.first) return a.first < b.first;
@@ -122,17 +141,30 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
     return a.second < b.second;
   };
   sort_with<ConcurrencyTag>(keyed.begin(), keyed.end(), less);
-  std::vector<std::uint32_t> order(points.size());
-  for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
-  keyed.clear();
-  keyed.shrink_to_fit();
+  // Each block counts the groups that start in it, then writes its
+  // representatives and indices from its offset.
+  const std::size_t blocks = (points.size() + block - 1) / block;
+  auto starts_group = [&](std::size_t i) {
+    return i == 0 || points[keyed[i].second] != points[keyed[i - 1].second];
+  };
+  std::vector<std::size_t> offset(blocks + 1, 0);
+  for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
+    std::size_t count = 0;
+    for (std::size_t i = begin; i < end; ++i) count += starts_group(i);
+    offset[begin / block + 1] = count;
+  });
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
 
   Input_points<GeomTraits> result;
   result.unique_index.resize(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (i == 0 || points[order[i]] != points[order[i - 1]]) result.unique_points.push_back(points[order[i]]);
-    result.unique_index[order[i]] = std::uint32_t(result.unique_points.size() - 1);
-  }
+  result.unique_points.resize(offset[blocks]);
+  for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
+    std::size_t group = offset[begin / block];
+    for (std::size_t i = begin; i < end; ++i) {
+      if (starts_group(i)) result.unique_points[group++] = points[keyed[i].second];
+      result.unique_index[keyed[i].second] = std::uint32_t(group - 1);
+    }
+  });
   return result;
 }
 

@@ -111,90 +111,108 @@ Uninitialized_vector<std::uint64_t> weighted_tree_edges(const std::vector<typena
   return edges;
 }
 
-// The minimum spanning forest of the packed `edges` (see weighted_tree_edges)
-// by Borůvka's algorithm: in each round every component takes its lightest
-// edge to another, found in parallel with Parallel_tag, and the components
-// joined by those edges merge; the edges inside a component are then dropped.
-// The packed values order the edges totally, so the forest is the one
-// Kruskal's algorithm gives, whatever the tag.  Returns the edges of the
-// forest as pairs of points; `component` receives each point's component.
-template <class ConcurrencyTag, class EndsOf>
-std::vector<std::pair<std::uint32_t, std::uint32_t>>
-minimum_spanning_forest(std::size_t n, Uninitialized_vector<std::uint64_t> edges, const EndsOf& ends_of,
-                        std::vector<std::uint32_t>& component)
+// Borůvka's algorithm on the packed `edges` (see weighted_tree_edges), which
+// yields the minimum spanning forest (the packed values order the edges
+// totally, so it is the forest Kruskal's algorithm gives, whatever the tag),
+// but keeps of it only what the orientation needs: each point's `component`
+// (a point of it) and the `parity` of the number of flipping edges
+// (`flips(u, v)`) on the forest's path from the point to its component's
+// label.  In each round every component takes its lightest edge to
+// another and hooks to the component across it, except the smaller of two
+// components that chose the same edge; chains of hooks are followed to their
+// end by pointer jumping, then every point takes its new label and parity.
+// Every step runs in parallel with Parallel_tag, and none walks the tree.
+template <class ConcurrencyTag, class EndsOf, class Flips>
+void spanning_forest_parity(std::size_t n, Uninitialized_vector<std::uint64_t> edges, const EndsOf& ends_of,
+                            const Flips& flips, std::vector<std::uint32_t>& component,
+                            std::vector<char>& parity)
 {
   constexpr std::uint64_t no_edge = std::numeric_limits<std::uint64_t>::max();
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> forest;
-  std::vector<std::uint32_t> parent(n), size(n, 1);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
-  component = parent;
+  component.resize(n);
+  std::iota(component.begin(), component.end(), 0u);
+  parity.assign(n, 0);
   std::unique_ptr<std::atomic<std::uint64_t>[]> lightest(new std::atomic<std::uint64_t>[n]);
-  for (std::size_t i = 0; i < n; ++i) lightest[i].store(no_edge, std::memory_order_relaxed);
+  for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) lightest[c].store(no_edge, std::memory_order_relaxed);
+  });
   auto offer = [&](std::uint32_t c, std::uint64_t value) {
     std::uint64_t current = lightest[c].load(std::memory_order_relaxed);
     while (value < current && !lightest[c].compare_exchange_weak(current, value, std::memory_order_relaxed)) {
     }
   };
-  const std::size_t block = 16384;
-  std::vector<std::uint32_t> blocks, roots(n);
+  // The edges stay in fixed blocks, each holding its live edges at its front:
+  // dropping edges never moves them across blocks.
+  const std::size_t block = 16384, blocks = (edges.size() + block - 1) / block;
+  std::vector<std::size_t> live(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) live[b] = std::min(block, edges.size() - b * block);
+  auto for_each_edge_block = [&](const auto& f) {
+    for_each_block<ConcurrencyTag>(blocks, 1, [&](std::size_t b, std::size_t) {
+      f(b, edges.begin() + std::ptrdiff_t(b * block), edges.begin() + std::ptrdiff_t(b * block + live[b]));
+    });
+  };
+  // hook[c], flip[c]: where root c points and the parity of that step; two
+  // copies for the pointer jumping, which reads one and writes the other.
+  std::vector<std::uint32_t> roots(n), hook(n), next_hook(n);
+  std::vector<char> flip(n), next_flip(n);
   std::iota(roots.begin(), roots.end(), 0u);
-  while (!edges.empty()) {
-    blocks.resize((edges.size() + block - 1) / block);
-    std::iota(blocks.begin(), blocks.end(), 0u);
-    CGAL::for_each<ConcurrencyTag>(blocks, [&](std::uint32_t b) {
-      for (std::size_t i = b * block; i < std::min(edges.size(), (b + 1) * block); ++i) {
-        const auto [u, v] = ends_of(edges[i]);
+  while (std::accumulate(live.begin(), live.end(), std::size_t(0)) > 0) {
+    for_each_edge_block([&](std::size_t, auto first, auto last) {
+      for (auto e = first; e != last; ++e) {
+        const auto [u, v] = ends_of(*e);
         const std::uint32_t cu = component[u], cv = component[v];
         if (cu == cv) continue;
-        offer(cu, edges[i]);
-        offer(cv, edges[i]);
+        offer(cu, *e);
+        offer(cv, *e);
       }
-      return true;
     });
-    // Components in index order; an edge chosen by both its components joins once.
-    for (std::uint32_t c : roots) {
-      const std::uint64_t chosen = lightest[c].exchange(no_edge, std::memory_order_relaxed);
-      if (chosen == no_edge) continue;
-      const auto [u, v] = ends_of(chosen);
-      std::uint32_t ru = find(u), rv = find(v);
-      if (ru == rv) continue;
-      if (size[ru] < size[rv]) std::swap(ru, rv);
-      parent[rv] = ru;
-      size[ru] += size[rv];
-      forest.emplace_back(u, v);
+    for_each_block<ConcurrencyTag>(roots.size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t r = begin; r < end; ++r) {
+        const std::uint32_t c = roots[r];
+        const std::uint64_t chosen = lightest[c].load(std::memory_order_relaxed);
+        hook[c] = c;
+        flip[c] = 0;
+        if (chosen == no_edge) continue;
+        auto [u, v] = ends_of(chosen);
+        if (component[u] != c) std::swap(u, v);
+        const std::uint32_t d = component[v];
+        if (c < d && lightest[d].load(std::memory_order_relaxed) == chosen) continue;
+        hook[c] = d;
+        flip[c] = char(parity[u] ^ parity[v] ^ char(flips(u, v)));
+      }
+    });
+    for (bool moved = true; moved;) {
+      std::atomic<bool> any(false);
+      for_each_block<ConcurrencyTag>(roots.size(), 4096, [&](std::size_t begin, std::size_t end) {
+        bool mine = false;
+        for (std::size_t r = begin; r < end; ++r) {
+          const std::uint32_t c = roots[r], d = hook[c];
+          next_hook[c] = hook[d];
+          next_flip[c] = char(flip[c] ^ flip[d]);
+          mine |= hook[d] != d;
+        }
+        if (mine) any.store(true, std::memory_order_relaxed);
+      });
+      std::swap(hook, next_hook);
+      std::swap(flip, next_flip);
+      moved = any.load();
     }
-    // Every point's label is the root of an old component: point the old
-    // roots straight at the new ones, then relabel the points in parallel.
-    for (std::uint32_t c : roots) parent[c] = find(c);
-    roots.erase(std::remove_if(roots.begin(), roots.end(), [&](std::uint32_t c) { return parent[c] != c; }),
-                roots.end());
-    for_each_block<ConcurrencyTag>(n, block, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) component[i] = parent[component[i]];
+    for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        const std::uint32_t c = component[i];
+        component[i] = hook[c];
+        parity[i] = char(parity[i] ^ flip[c]);
+      }
     });
-    // Drops the edges inside a component: each block in place, in parallel,
-    // then the blocks moved together.
-    std::vector<std::size_t> kept(blocks.size());
-    CGAL::for_each<ConcurrencyTag>(blocks, [&](std::uint32_t b) {
-      const auto first = edges.begin() + std::ptrdiff_t(b * block);
-      const auto last = edges.begin() + std::ptrdiff_t(std::min(edges.size(), (b + 1) * block));
-      kept[b] = std::size_t(std::remove_if(first, last, [&](std::uint64_t e) {
+    for (std::uint32_t c : roots) lightest[c].store(no_edge, std::memory_order_relaxed);
+    roots.erase(std::remove_if(roots.begin(), roots.end(), [&](std::uint32_t c) { return hook[c] != c; }),
+                roots.end());
+    for_each_edge_block([&](std::size_t b, auto first, auto last) {
+      live[b] = std::size_t(std::remove_if(first, last, [&](std::uint64_t e) {
                               const auto [u, v] = ends_of(e);
                               return component[u] == component[v];
                             }) - first);
-      return true;
     });
-    std::size_t size_kept = 0;
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      std::copy_n(edges.begin() + std::ptrdiff_t(b * block), kept[b], edges.begin() + std::ptrdiff_t(size_kept));
-      size_kept += kept[b];
-    }
-    edges.resize(size_kept);
   }
-  return forest;
 }
 
 // Returns, for each point, +1 to keep its normal and -1 to flip it.  Points
@@ -203,12 +221,13 @@ minimum_spanning_forest(std::size_t n, Uninitialized_vector<std::uint64_t> edges
 // used: the tree needs local links only, and large k (noisy clouds) would
 // make it costly.
 //
-// The signs propagate down a minimum spanning forest of the neighbour graph
+// The signs propagate along a minimum spanning forest of the neighbour graph
 // from the highest point of each component.  Prim's algorithm with a binary
 // heap took two thirds of phase 1 on 173k points; Kruskal's on radix-sorted
 // edges a fifth of it; Borůvka's, which needs no sort and runs in parallel,
-// gives the same forest faster still.  The result does not depend on
-// ConcurrencyTag.
+// gives the same forest faster still, and carries the parity of each path
+// as it merges, so that no serial walk of the tree is left.  The result does
+// not depend on ConcurrencyTag.
 template <class ConcurrencyTag, class GeomTraits, class NormalOf>
 std::vector<signed char>
 orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points,
@@ -224,33 +243,25 @@ orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points
   if (n == 0 || k < 2) return sign;
   const std::size_t degree = k - 1;
   std::vector<char> has_normal(n);
-  for (std::size_t i = 0; i < n; ++i) has_normal[i] = normal_of(i).squared_length() > 0;
+  for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) has_normal[i] = normal_of(i).squared_length() > 0;
+  });
 
   auto ends_of = [&](std::uint64_t packed) {
     const std::uint32_t e = std::uint32_t(packed), a = e >> slot_bits;
     return std::make_pair(a, graph.neighbors(a)[(e & ((1u << slot_bits) - 1)) + 1]);
   };
   std::vector<std::uint32_t> component;
-  const std::vector<std::pair<std::uint32_t, std::uint32_t>> tree = minimum_spanning_forest<ConcurrencyTag>(
-    n, weighted_tree_edges<ConcurrencyTag>(points, graph, degree, slot_bits, normal_of, has_normal), ends_of,
-    component);
-  std::vector<std::uint32_t> tree_start(n + 1, 0);
-  for (const auto& [a, b] : tree) {
-    ++tree_start[a + 1];
-    ++tree_start[b + 1];
-  }
-  std::partial_sum(tree_start.begin(), tree_start.end(), tree_start.begin());
-  std::vector<std::uint32_t> tree_edges(tree_start[n]);
-  {
-    std::vector<std::uint32_t> fill(tree_start.begin(), tree_start.end() - 1);
-    for (const auto& [a, b] : tree) {
-      tree_edges[fill[a]++] = b;
-      tree_edges[fill[b]++] = a;
-    }
-  }
+  std::vector<char> parity;
+  auto flips = [&](std::uint32_t u, std::uint32_t v) {
+    return normal_agreement(points[u], points[v], normal_of(u), normal_of(v)) < 0;
+  };
+  spanning_forest_parity<ConcurrencyTag>(
+    n, weighted_tree_edges<ConcurrencyTag>(points, graph, degree, slot_bits, normal_of, has_normal), ends_of, flips,
+    component, parity);
 
   // Each component from its highest point (largest z, then smallest index),
-  // made to face +z.
+  // made to face +z; the others follow by the parity of their path to it.
   auto higher = [&](std::uint32_t a, std::uint32_t b) {
     return points[a].z() != points[b].z() ? points[a].z() > points[b].z() : a < b;
   };
@@ -261,27 +272,14 @@ orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points
     std::uint32_t& h = highest[component[i]];
     if (h == none || higher(i, h)) h = i;
   }
-  std::vector<char> done(n, 0);
-  std::vector<std::uint32_t> stack;
-  for (std::uint32_t root = 0; root < n; ++root) {
-    if (highest[root] == none) continue;
-    const std::uint32_t seed = highest[root];
-    done[seed] = 1;
-    sign[seed] = normal_of(seed).z() < 0 ? -1 : 1;
-    stack.assign(1, seed);
-    while (!stack.empty()) {
-      const std::uint32_t from = stack.back();
-      stack.pop_back();
-      for (std::uint32_t t = tree_start[from]; t < tree_start[from + 1]; ++t) {
-        const std::uint32_t to = tree_edges[t];
-        if (done[to]) continue;
-        done[to] = 1;
-        const double s = normal_agreement(points[from], points[to], normal_of(from), normal_of(to));
-        sign[to] = static_cast<signed char>(s < 0 ? -sign[from] : sign[from]);
-        stack.push_back(to);
-      }
+  for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!has_normal[i]) continue;
+      const std::uint32_t seed = highest[component[i]];
+      const signed char up = normal_of(seed).z() < 0 ? -1 : 1;
+      sign[i] = parity[i] == parity[seed] ? up : static_cast<signed char>(-up);
     }
-  }
+  });
   return sign;
 }
 
