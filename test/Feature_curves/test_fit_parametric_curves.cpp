@@ -1,6 +1,7 @@
 // Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
 // an arc, a helix and a sine wave recover their type and parameters; a sharp
-// corner splits a polyline into two lines; junctions stay junctions (bitwise
+// corner splits a polyline into two lines; a line running tangentially into an
+// arc is split into a line and an arc where the curvature changes; junctions stay junctions (bitwise
 // identical end points); a closed square opens at its corners; the cube of
 // detect_feature_curves() gives 12 lines meeting in 8 corners; fandisk's
 // straight and circular creases are typed as lines and arcs; sampling back;
@@ -62,14 +63,30 @@ double vector_angle(const Vector_3& a, const Vector_3& b)
   return degrees(std::acos(std::max(-1.0, std::min(1.0, c))));
 }
 
-// Moves every vertex but the listed ones by Gaussian noise (fixed seed).
+// Moves every vertex but the listed ones by Gaussian noise (fixed seed).  The
+// three draws are separate statements: as the arguments of one call their
+// order is unspecified, and g++ and clang drew them in opposite orders, so
+// that the two builds tested different inputs.
 Polyline noisy(Polyline p, unsigned seed, double sigma = noise, bool keep_ends = false)
 {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, sigma);
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (keep_ends && (i == 0 || i + 1 == p.size())) continue;
-    p[i] = p[i] + Vector_3(g(rng), g(rng), g(rng));
+    const double dx = g(rng), dy = g(rng), dz = g(rng);
+    p[i] = p[i] + Vector_3(dx, dy, dz);
+  }
+  return p;
+}
+
+// Every coordinate of p multiplied by 1 + e u, u uniform in [-1, 1] (fixed seed).
+Polyline jittered(Polyline p, double e, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (Point_3& x : p) {
+    const double fx = 1 + e * u(rng), fy = 1 + e * u(rng), fz = 1 + e * u(rng);
+    x = Point_3(x.x() * fx, x.y() * fy, x.z() * fz);
   }
   return p;
 }
@@ -166,6 +183,13 @@ void print_segment(const char* name, const Parametric_segment& seg)
     std::cout << ", radius " << seg.radius << ", angle " << degrees(seg.angle) << " deg";
   if (seg.type == Curve_type::CUBIC_BSPLINE) std::cout << ", " << seg.control_points.size() << " control points";
   std::cout << "\n";
+}
+
+// The unit tangent of a segment at parameter t (0 or 1), by a finite difference.
+Vector_3 tangent_at(const Parametric_segment& seg, double t)
+{
+  const double h = 1e-4;
+  return t < 0.5 ? unit(seg.point(h) - seg.point(0)) : unit(seg.point(1) - seg.point(1 - h));
 }
 
 } // namespace
@@ -420,6 +444,126 @@ TEST(FitParametricCurvesCorners, SharpCornerSplitsIntoTwoLines)
   EXPECT_LE(last.fitting_error, net.tolerance);
 }
 
+// A noisy line of length 1.5 (30 s) along e1 in a tilted plane, continued
+// without a turn by an arc of radius 1 (20 s) over 90 degrees; and a line, a
+// quarter of a circle of radius 0.5 (10 s) and a line along e2.
+Polyline line_into_arc(const Frame& f, const Point_3& start)
+{
+  const Point_3 touch = start + 1.5 * f.e1;
+  Polyline p = straight_polyline(start, touch, s);
+  const Polyline arc = arc_polyline(touch + 1.0 * f.e2, 1.0, f, -pi / 2, 0);
+  p.insert(p.end(), arc.begin() + 1, arc.end());
+  return p;
+}
+
+Polyline filleted_corner(const Frame& f, const Point_3& start)
+{
+  const Point_3 touch = start + 1.5 * f.e1, corner_center = touch + 0.5 * f.e2, out = corner_center + 0.5 * f.e1;
+  Polyline q = straight_polyline(start, touch, s);
+  const Polyline fillet = arc_polyline(corner_center, 0.5, f, -pi / 2, 0);
+  q.insert(q.end(), fillet.begin() + 1, fillet.end());
+  const Polyline second = straight_polyline(out, out + 1.5 * f.e2, s);
+  q.insert(q.end(), second.begin() + 1, second.end());
+  return q;
+}
+
+// A crease that runs straight into a circular arc tangentially (a fillet)
+// has no corner, and as a whole only a spline fits it: it is split where the
+// curvature changes.  Under eight jitters of each (seeds 12-19 and 13-20,
+// 12 and 13 first measured): the line into the arc gives one LINE and one
+// CIRCULAR_ARC, the line within 1 degree of e1, the arc over 90 degrees
+// within 3, meeting (bitwise) at a junction within 1 s of the tangent point,
+// their tangents there within 3 degrees; the line, the fillet and the line
+// give LINE, CIRCULAR_ARC, LINE, the junctions within 1 s of the tangent
+// points; every segment within the tolerance.  The centre and the radius of
+// the arc of radius 1 within 1 s, of radius 0.5 within 1 s: a circle fitted
+// to the 17 true vertices of the fillet alone errs in radius by a median of
+// 0.21 s and up to 1.01 s over 200 jitters (the split measured up to 0.72 s),
+// since over a quarter of a circle the center slides along the bisector.
+TEST(FitParametricCurvesCorners, LineIntoTangentArcSplitsWhereTheCurvatureChanges)
+{
+  const Frame f = tilted_frame();
+  const Point_3 start(0.2, -0.1, 0.3), touch = start + 1.5 * f.e1;
+  const Point_3 center = touch + 1.0 * f.e2; // the arc turns counterclockwise around n
+  const Point_3 out = touch + 0.5 * f.e2 + 0.5 * f.e1;
+  double worst_radius = 0, worst_fillet = 0, worst_center = 0, worst_junction = 0;
+  for (unsigned seed = 12; seed < 20; ++seed) {
+    SCOPED_TRACE(seed);
+    const Parametric_network net = fit({noisy(line_into_arc(f, start), seed)});
+    ASSERT_EQ(net.size(), 2u);
+    const Parametric_segment &line = net.segments[0], &circle = net.segments[1];
+    if (seed == 12) {
+      print_segment("line into arc, line", line);
+      print_segment("line into arc, arc", circle);
+    }
+    ASSERT_EQ(line.type, Curve_type::LINE);
+    ASSERT_EQ(circle.type, Curve_type::CIRCULAR_ARC);
+    ASSERT_EQ(net.junctions.size(), 1u);
+    worst_radius = std::max(worst_radius, std::abs(circle.radius - 1.0) / s);
+    worst_center = std::max(worst_center, distance(circle.center, center) / s);
+    worst_junction = std::max(worst_junction, distance(net.junctions[0], touch) / s);
+    EXPECT_LT(std::abs(circle.radius - 1.0), 1.0 * s);
+    EXPECT_LT(distance(circle.center, center), 1.0 * s);
+    EXPECT_LT(line_angle(line.target - line.source, f.e1), 1.0);
+    EXPECT_NEAR(degrees(circle.angle), 90.0, 3.0);
+    EXPECT_EQ(line.target_junction, 0u);
+    EXPECT_EQ(circle.source_junction, 0u);
+    EXPECT_TRUE(bitwise_equal(line.target, circle.source));
+    EXPECT_LT(distance(net.junctions[0], touch), 1.0 * s);
+    EXPECT_LT(vector_angle(tangent_at(line, 1), tangent_at(circle, 0)), 3.0);
+    for (const Parametric_segment& seg : net.segments) EXPECT_LE(seg.fitting_error, net.tolerance);
+
+    const Parametric_network filleted = fit({noisy(filleted_corner(f, start), seed + 1)});
+    ASSERT_EQ(filleted.size(), 3u);
+    if (seed == 12)
+      for (const Parametric_segment& seg : filleted.segments) print_segment("fillet", seg);
+    EXPECT_EQ(filleted.segments[0].type, Curve_type::LINE);
+    ASSERT_EQ(filleted.segments[1].type, Curve_type::CIRCULAR_ARC);
+    EXPECT_EQ(filleted.segments[2].type, Curve_type::LINE);
+    worst_fillet = std::max(worst_fillet, std::abs(filleted.segments[1].radius - 0.5) / s);
+    EXPECT_LT(std::abs(filleted.segments[1].radius - 0.5), 1.0 * s);
+    EXPECT_LT(line_angle(filleted.segments[2].target - filleted.segments[2].source, f.e2), 1.0);
+    const double j1 = distance(filleted.junctions[filleted.segments[1].source_junction], touch) / s;
+    const double j2 = distance(filleted.junctions[filleted.segments[1].target_junction], out) / s;
+    worst_junction = std::max({worst_junction, j1, j2});
+    EXPECT_LT(j1, 1.0);
+    EXPECT_LT(j2, 1.0);
+    for (const Parametric_segment& seg : filleted.segments) EXPECT_LE(seg.fitting_error, filleted.tolerance);
+  }
+  std::cout << "[ measured ] line into arc and fillet, 8 jitters: radius errors up to " << worst_radius << " s and "
+            << worst_fillet << " s, center error up to " << worst_center << " s, junctions up to "
+            << worst_junction << " s from the tangent points\n";
+}
+
+// The split does not depend on the last bits of the input: every coordinate
+// of the line into the arc, of the fillet, and of the free-form curve of the
+// junction test below multiplied by 1 + 1e-12 u (u uniform in [-1, 1]) gives
+// the same types, in the same order, with junctions within 1e-6 s of the
+// unperturbed ones; and the free-form curve stays one spline.
+TEST(FitParametricCurvesCorners, SplitsDoNotDependOnTheLastBits)
+{
+  const Frame f = tilted_frame();
+  const Point_3 start(0.2, -0.1, 0.3);
+  Polyline curve;
+  for (double t = 0; t <= 1.5 + 1e-12; t += s)
+    curve.emplace_back(0.3 * std::sin(2 * t) * std::cos(3 * t), 0.3 * std::sin(2 * t) * std::sin(3 * t), t);
+  const std::vector<std::pair<Polyline, std::size_t>> cases = {
+    {noisy(line_into_arc(f, start), 12), 2}, {noisy(filleted_corner(f, start), 13), 3}, {noisy(curve, 9), 1}};
+  for (const auto& c : cases) {
+    const Parametric_network reference = fit({c.first});
+    ASSERT_EQ(reference.size(), c.second);
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      SCOPED_TRACE(seed);
+      const Parametric_network net = fit({jittered(c.first, 1e-12, seed)});
+      ASSERT_EQ(net.size(), reference.size());
+      ASSERT_EQ(net.junctions.size(), reference.junctions.size());
+      for (std::size_t k = 0; k < net.size(); ++k) EXPECT_EQ(net.segments[k].type, reference.segments[k].type);
+      for (std::size_t j = 0; j < net.junctions.size(); ++j)
+        EXPECT_LT(distance(net.junctions[j], reference.junctions[j]), 1e-6 * s);
+    }
+  }
+}
+
 // Three polylines of three types ending at one identical point (a line, an
 // arc and a helix-like spline), their shared end displaced by 0.6 s from the
 // true meeting point: three segments whose ends there are bitwise identical,
@@ -654,14 +798,16 @@ TEST(FitParametricCurvesCube, TwelveLinesMeetInEightCorners)
 // samples (every s / 4, within 4 s of the truth) are nearest to, and is
 // typed right when it is a LINE on a line or a CIRCULAR_ARC on an arc; samples
 // nearer to the facet edges that the evaluation ignores (10-30 degrees) do
-// not vote.  Measured: 35 creases -> 64 true pieces (33 lines, 31 arcs); 38
-// segments (22 lines, 10 arcs, 6 B-splines), all on the truth, 26 typed right
-// (0.68; threshold 0.6): 17 of the 20 on lines, 9 of the 18 on arcs.  Most of
-// the others are B-splines over a line and the arc it runs into tangentially
-// (the fit splits at corners only), and lines on gentle arcs that stay within
-// about the tolerance of their chord.  Counting a line on an arc within the
-// tolerance of its chord as right too ("lenient"): 29 (0.76; threshold 0.7).
-// Both rates are asserted, and lines and arcs among the right ones.
+// not vote.  Measured: 35 creases -> 64 true pieces (33 lines, 31 arcs); 43
+// segments (22 lines, 18 arcs, 3 B-splines), all on the truth, 35 typed right
+// (0.81; threshold 0.75): 19 of the 22 on lines, 16 of the 21 on arcs.  Before
+// the splits where the curvature changes and the arcs that beat lines at the
+// noise level: 38 segments (22 lines, 10 arcs, 6 B-splines), 26 right (0.68),
+// 17 of 20 on lines, 9 of 18 on arcs, most others B-splines over a line and
+// the arc it runs into tangentially, or lines on gentle arcs.  Counting a line
+// on an arc within the tolerance of its chord as right too ("lenient"): 38
+// (0.88; threshold 0.85).  Both rates are asserted, and lines and arcs among
+// the right ones.
 TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
 {
   namespace FE = feature_curves_evaluation;
@@ -729,19 +875,21 @@ TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
   ASSERT_GE(true_kinds[0], 10u); // the classifier sees both kinds in the truth
   ASSERT_GE(true_kinds[1], 10u);
   ASSERT_GE(typing.counted, 20u);
-  EXPECT_GE(typing.share(), 0.6);
-  EXPECT_GE(typing.lenient_share(), 0.7);
+  EXPECT_GE(typing.share(), 0.75);
+  EXPECT_GE(typing.lenient_share(), 0.85);
   EXPECT_GE(typing.right[0], 1u) << "no crease typed as a line";
   EXPECT_GE(typing.right[1], 1u) << "no crease typed as an arc";
-  EXPECT_GE(typing.right[0], 12u); // measured 17 of 20
-  EXPECT_GE(typing.right[1], 6u);  // measured 9 of 18
+  EXPECT_GE(typing.right[0], 16u); // measured 19 of 22
+  EXPECT_GE(typing.right[1], 14u); // measured 16 of 21
 }
 
 // ---------------------------------------------------------------------------
 // The named parameters are read.
 
-// A corner angle above the corner's 90 degrees keeps the polyline whole (and
-// then it is no line); a tolerance of 100 s makes the arc of radius 1.5 a line.
+// A corner angle above the corner's 90 degrees makes the corner no corner:
+// the polyline is not split into two lines meeting at it, and where it is
+// split (where a small arc rounds the corner) the segments meet within 20
+// degrees of tangentially; a tolerance of 100 s makes the arc of radius 1.5 a line.
 TEST(FitParametricCurvesParameters, CornerAngleAndToleranceAreUsed)
 {
   const Point_3 a(0, 0, 0), corner(1.5, 0, 0), b(1.5, 1.5, 0.0);
@@ -750,9 +898,12 @@ TEST(FitParametricCurvesParameters, CornerAngleAndToleranceAreUsed)
   p.insert(p.end(), second.begin() + 1, second.end());
   const Network bent = make_network({noisy(p, 6)});
   const Parametric_network whole = FC::fit_parametric_curves(bent, s, FP::corner_angle(120.0));
-  ASSERT_EQ(whole.size(), 1u);
-  EXPECT_NE(whole.segments[0].type, Curve_type::LINE);
-  EXPECT_TRUE(whole.junctions.empty());
+  ASSERT_GE(whole.size(), 1u);
+  EXPECT_FALSE(whole.size() == 2 && whole.segments[0].type == Curve_type::LINE &&
+               whole.segments[1].type == Curve_type::LINE);
+  EXPECT_FALSE(whole.size() == 1 && whole.segments[0].type == Curve_type::LINE);
+  for (std::size_t k = 1; k < whole.size(); ++k)
+    EXPECT_LT(vector_angle(tangent_at(whole.segments[k - 1], 1), tangent_at(whole.segments[k], 0)), 20.0);
   EXPECT_EQ(FC::fit_parametric_curves(bent, s, FP::corner_angle(std::optional<double>())).size(), 2u);
 
   const Frame f = tilted_frame();

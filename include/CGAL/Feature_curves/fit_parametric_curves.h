@@ -302,7 +302,34 @@ struct Parametric_curve_network
      vertex farthest from it) and fitted as open pieces.  When no spline with
      up to `maximum_control_points` control points (nor half the number of
      vertices) fits, the closest of them is kept, and its `fitting_error`
-     exceeds the tolerance.
+     exceeds the tolerance.  A line within the tolerance still gives way to
+     an arc when the line's root mean square distance exceeds the level of
+     the noise and the arc's does not (and is under 0.7 times the line's):
+     the level is twice the root mean square distance that the jitter of the
+     vertices alone gives, estimated from the median distance of a vertex to
+     the chord of its two neighbours, and at least an eighth of the tolerance.
+     Then a piece that only a spline fits is split where its curvature changes,
+     as where a straight crease runs tangentially into a fillet: into two to
+     four parts, lines and arcs in turn, each fitting its type within the
+     tolerance and at the level of the noise (an arc only where no line
+     does, of the same curvature on either half, and a line bending less
+     than half as much as its neighbouring arc by more than twice the
+     standard error that the jitter gives the curvature of its vertices, so
+     that a few vertices of a free-form curve do not pass for a line), no two
+     neighbours fitting as one; the split of least squared residuals (plus a
+     penalty of 10 noise variances per part) wins, costs within a relative
+     1e-9 counting as equal (then fewer parts, then the earlier vertex).
+     The vertex found is uncertain along the curve (a circle leaves its
+     tangent only quadratically), the tangent point of the fitted parts is
+     not: each split moves to the vertex nearest to that point (when nearer
+     by more than a tenth of a spacing) and the parts are refitted, up to
+     three rounds.  The split is kept when its parts then fit as lines and
+     arcs in turn and meet within `corner_angle`.  A free-form curve (a
+     helix, an ellipse, a wave) has no such split and stays a spline.  Each
+     split is a junction, placed at the tangent point of the line and the
+     arc (the foot of the perpendicular from the center, with its projection
+     onto the circle) or of the two arcs, when that is within 4 tolerances
+     of it.
   3. Polyline ends that are the identical point are one junction, and so is
      each corner of step 1.  Each junction is then placed at the least-squares
      meeting point of its segments: the point nearest to their tangent lines

@@ -990,11 +990,23 @@ TEST(ToolOptions, FittingDefaultsAgreeWithTheLibrary)
     EXPECT_EQ(given.segments[k].source, by_default.segments[k].source);
     EXPECT_EQ(given.segments[k].target, by_default.segments[k].target);
   }
-  // And the corner angle matters here: a smaller one splits more polylines.
+  // And the corner angle matters here: a smaller one splits more polylines
+  // at their corner, into two lines that end at the corner vertex (where the
+  // curve turns by less than the corner angle, a line may still run into a
+  // small arc: no line ends at the corner then).
+  auto corners = [&](const Parametric_network& net) {
+    std::size_t line_ends = 0;
+    for (const auto& g : net.segments)
+      if (g.type == fc::Parametric_curve_type::LINE)
+        for (const Point_3& end : {g.source, g.target})
+          line_ends += std::sqrt(CGAL::squared_distance(end, Point_3(30 * s, 0.0, end.z()))) < 0.1 * s;
+    return line_ends / 2;
+  };
   const Parametric_network finer = fc::fit_parametric_curves(bent, s, fcp::corner_angle(20.0));
-  std::cout << "[ measured ] bent polylines: " << by_default.size() << " segments at the default corner angle, "
-            << finer.size() << " at 20 degrees\n";
-  EXPECT_GT(finer.size(), by_default.size());
+  std::cout << "[ measured ] bent polylines split at their corner: " << corners(by_default)
+            << " at the default corner angle, " << corners(finer) << " at 20 degrees\n";
+  EXPECT_EQ(corners(by_default), 2u); // the turns of 46 and 60 degrees
+  EXPECT_EQ(corners(finer), 3u);      // and 44
 }
 
 TEST(ToolOptions, HelpListsEveryToolOption)

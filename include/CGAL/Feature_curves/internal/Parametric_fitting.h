@@ -33,6 +33,10 @@ struct Fitting_settings
   double corner_cosine = 0;  // cosine of the corner angle
   double window = 4;         // arc length on each side over which the turn is measured
   std::size_t maximum_control_points = 50;
+  // The root mean square distance to the right model that the jitter of the
+  // vertices explains (see noise_level); a simple type whose residuals exceed
+  // it follows the shape of the curve no better than its jitter allows.
+  double noise = std::numeric_limits<double>::infinity();
 };
 
 // Outlier rejection (see robust_fit): a point is left out of the least
@@ -598,6 +602,8 @@ struct Robust_fit
   bool defined = false;     // the model could be fitted
   bool accepted = false;    // and it passes the tolerance
   double error = std::numeric_limits<double>::infinity(); // largest residual of an inlier
+  double rms = std::numeric_limits<double>::infinity();   // root mean square residual of the inliers
+  double squares = std::numeric_limits<double>::infinity(); // sum of their squares
   std::vector<char> inlier;
   std::size_t outliers = 0;
 };
@@ -622,12 +628,18 @@ Robust_fit robust_fit(Model& model, const std::vector<V3>& p, double tolerance, 
   const double limit = std::max(outlier_factor * median(residuals), tolerance);
   result.inlier.assign(n, 1);
   result.error = 0;
+  result.squares = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const bool fixed = (i == 0 && fixed_front) || (i + 1 == n && fixed_back);
-    if (residuals[i] > limit && !fixed) result.inlier[i] = 0;
-    else result.error = std::max(result.error, residuals[i]);
+    if (residuals[i] > limit && !fixed) {
+      result.inlier[i] = 0;
+    } else {
+      result.error = std::max(result.error, residuals[i]);
+      result.squares += residuals[i] * residuals[i];
+    }
   }
   result.outliers = n - count(result.inlier);
+  result.rms = std::sqrt(result.squares / double(std::max<std::size_t>(1, n - result.outliers)));
   // The longest run of consecutive outliers (cyclically on a closed loop).
   std::size_t run = 0, longest = 0;
   for (std::size_t i = 0; i < (cyclic ? 2 * n : n); ++i) {
@@ -661,6 +673,7 @@ struct Fitted_segment
   std::vector<char> inlier;
   std::size_t outliers = 0;
   double error = 0;        // largest distance of an inlier to the primitive
+  double rms = 0;          // root mean square distance of the inliers to the fitted model
   bool accepted = false;   // within the tolerance when fitted
 };
 
@@ -718,6 +731,7 @@ inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted
   out.inlier = r.inlier;
   out.outliers = r.outliers;
   out.error = error;
+  out.rms = r.rms;
   out.accepted = true;
   return true;
 }
@@ -751,6 +765,7 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
   out.inlier = r.inlier;
   out.outliers = r.outliers;
   out.error = error;
+  out.rms = r.rms;
   out.accepted = true;
   return true;
 }
@@ -786,6 +801,7 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
       out.inlier = r.inlier;
       out.outliers = r.outliers;
       out.error = r.error;
+      out.rms = r.rms;
       out.accepted = r.accepted;
       have = true;
     }
@@ -804,6 +820,17 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
   }
 }
 
+// A line that fits within the tolerance still loses to an arc when its
+// residuals are beyond the level of the noise (`Fitting_settings::noise`) and
+// the arc's are within it and clearly smaller: a gentle arc whose sagitta is
+// below the tolerance but well above the jitter of the vertices.
+constexpr double arc_over_line_ratio = 0.7;
+
+inline bool arc_beats_line(const Fitted_segment& line, const Fitted_segment& arc, const Fitting_settings& s)
+{
+  return line.rms > s.noise && arc.rms <= s.noise && arc.rms < arc_over_line_ratio * line.rms;
+}
+
 inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
 {
   Fitted_segment out;
@@ -811,9 +838,282 @@ inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
   out.source_junction = piece.source_junction;
   out.target_junction = piece.target_junction;
   out.points = piece.points;
-  if (!fit_line_piece(piece, s, out) && !fit_arc_piece(piece, false, s, out))
-    fit_spline_piece(piece.points, s, out);
+  if (fit_line_piece(piece, s, out)) {
+    if (!(out.rms > s.noise)) return out;
+    Fitted_segment arc = out;
+    if (fit_arc_piece(piece, false, s, arc) && arc_beats_line(out, arc, s)) return arc;
+    return out;
+  }
+  if (!fit_arc_piece(piece, false, s, out)) fit_spline_piece(piece.points, s, out);
   return out;
+}
+
+// The level of noise of a polyline: with the jitter of the vertices
+// independent, Gaussian of deviation sigma per coordinate, the distance of a
+// vertex to the chord of its two neighbours is Rayleigh distributed (two
+// coordinates across the chord, each of variance 1.5 sigma^2), of median
+// 1.442 sigma, while the curvature adds only h^2 / (2 R) for edges h and a
+// radius R.  Sigma is the median of those distances over 1.442, and the
+// distances to the right model then have a root mean square of sqrt(2) sigma:
+// the level returned is `noise_factor` times that, and at least an eighth of
+// the tolerance (exact vertices have no jitter, but the curves that they
+// sample are not exactly of one type either).
+constexpr double noise_factor = 2.0;
+
+inline double noise_level(const std::vector<V3>& p, bool cyclic, const Fitting_settings& s)
+{
+  const std::size_t n = p.size();
+  std::vector<double> d;
+  for (std::size_t i = cyclic ? 0 : 1; i < (cyclic ? n : n - 1) && n >= 3; ++i) {
+    const V3& a = p[(i + n - 1) % n];
+    const V3& b = p[(i + 1) % n];
+    const V3 chord = b - a;
+    const double l2 = chord.squaredNorm();
+    if (!(l2 > 0)) continue;
+    const V3 r = p[i] - a;
+    d.push_back((r - r.dot(chord) / l2 * chord).norm());
+  }
+  const double sigma = d.size() >= 3 ? median(d) / 1.442 : 0.0;
+  return std::max(noise_factor * std::sqrt(2.0) * sigma, 0.125 * s.tolerance);
+}
+
+// ---------------------------------------------------------------------------
+// Splits where the curvature changes: a crease that runs straight into a
+// circular arc tangentially (a fillet between two flat faces) has no corner,
+// and as a whole only a spline fits it.  Such a piece is split into two to
+// `most_parts_of_a_split` parts, lines and arcs in turn (no two lines, no two
+// arcs in a row), each of which fits as its type within the tolerance and
+// within the level of the noise, and no two neighbours of which fit as one
+// line or one arc: the curvature jumps between 0 and 1 / R there.  Among such
+// splits the one with the smallest sum of squared residuals plus a penalty of
+// `part_penalty` noise variances per part wins.  A free-form curve (a helix, an
+// ellipse, a wave) has no straight part at the noise level between arcs, or
+// needs more parts than that: it stays a spline, whereas lines and arcs would
+// follow it only at the tolerance.
+
+constexpr std::size_t fewest_vertices_of_a_part = 4;
+constexpr std::size_t most_parts_of_a_split = 4;
+constexpr double part_penalty = 10.0;
+constexpr double straight_ratio = 0.5;
+constexpr double straight_margin = 2.0;
+constexpr double constant_curvature_ratio = 1.75;
+// Costs within this relative difference are equal: the split of fewer parts,
+// then of the earlier vertex, wins, not the last bits of the sums.
+constexpr double relative_tie = 1e-9;
+
+struct Simple_fit
+{
+  bool ok = false;
+  double cost = std::numeric_limits<double>::infinity(); // sum of squared residuals, outliers at the tolerance
+  double curvature = 0; // of the circle fitted to the vertices, for a line too (0 when it has none)
+  // The standard error of `curvature` that the jitter alone gives: a
+  // parabola fitted by least squares to n vertices evenly spread over a chord
+  // L, each off by sigma, has a second-order coefficient of variance
+  // 180 sigma^2 / (n L^4), so the curvature (twice it) errs by 26.8 sigma /
+  // (sqrt(n) L^2).  Over a few vertices it is large: a short part of any
+  // curve looks straight.
+  double curvature_error = 0;
+};
+
+// Vertices i to j (included) of q as a line (`arc` false) or as an arc,
+// within the tolerance and the noise level; an end at a split or at a
+// junction is fixed.
+inline Simple_fit simple_fit(const std::vector<V3>& q, std::size_t i, std::size_t j, bool arc, bool fixed_i,
+                             bool fixed_j, const Fitting_settings& s)
+{
+  Simple_fit result;
+  if (j < i + fewest_vertices_of_a_part - 1) return result;
+  const std::vector<V3> p(q.begin() + std::ptrdiff_t(i), q.begin() + std::ptrdiff_t(j) + 1);
+  Circle_model circle;
+  Robust_fit r = robust_fit(circle, p, s.tolerance, false, fixed_i, fixed_j);
+  if (r.defined) result.curvature = 1 / circle.radius;
+  const double chord = (p.back() - p.front()).norm(), sigma = s.noise / (noise_factor * std::sqrt(2.0));
+  result.curvature_error = 26.8 * sigma / (std::sqrt(double(p.size())) * chord * chord);
+  if (!arc) {
+    Line_model line;
+    r = robust_fit(line, p, s.tolerance, false, fixed_i, fixed_j);
+  } else if (r.accepted) {
+    const double sweep = std::abs(circle.sweep(p, r.inlier, false));
+    r.accepted = sweep > 0 && sweep <= 2 * pi;
+    // Of constant curvature: circles through either half bend alike (an arc
+    // of an ellipse or of a spiral does not).
+    const std::size_t n = p.size(), h = n / 2;
+    if (r.accepted && h >= fewest_vertices_of_a_part) {
+      const std::vector<V3> first(p.begin(), p.begin() + std::ptrdiff_t(h) + 1), second(p.begin() + std::ptrdiff_t(h), p.end());
+      Circle_model c1, c2;
+      const Robust_fit r1 = robust_fit(c1, first, s.tolerance, false, fixed_i, true);
+      const Robust_fit r2 = robust_fit(c2, second, s.tolerance, false, true, fixed_j);
+      if (r1.defined && r2.defined) {
+        const double k1 = 1 / c1.radius, k2 = 1 / c2.radius;
+        r.accepted = std::max(k1, k2) <= constant_curvature_ratio * std::min(k1, k2);
+      }
+    }
+  }
+  if (!r.accepted || r.rms > s.noise) return result;
+  result.ok = true;
+  result.cost = r.squares + double(r.outliers) * s.tolerance * s.tolerance;
+  return result;
+}
+
+// The inner split vertices (increasing) of the vertices q of a piece, or none.
+// Candidates are every vertex when q has at most 150 vertices, every
+// ceil(n / 150)-th otherwise; dynamic programming over them.
+inline std::vector<std::size_t> curvature_splits(const std::vector<V3>& q, bool fixed_front, bool fixed_back,
+                                                 const Fitting_settings& s)
+{
+  const std::size_t n = q.size(), m = fewest_vertices_of_a_part;
+  std::vector<std::size_t> none_found;
+  if (n < 2 * m - 1 || !std::isfinite(s.noise)) return none_found;
+  const std::size_t stride = std::max<std::size_t>(1, (n + 149) / 150);
+  std::vector<std::size_t> c{0};
+  for (std::size_t k = m - 1; k + m <= n; k += stride) c.push_back(k);
+  c.push_back(n - 1);
+  const std::size_t nc = c.size(), parts = most_parts_of_a_split;
+  const double sigma = s.noise / noise_factor, penalty = part_penalty * sigma * sigma;
+  // fit[kind][a][b]: candidates a < b as a line (0) or an arc (1).
+  std::vector<std::vector<std::vector<Simple_fit>>> fit(2, std::vector<std::vector<Simple_fit>>(nc, std::vector<Simple_fit>(nc)));
+  for (int kind = 0; kind < 2; ++kind)
+    for (std::size_t a = 0; a < nc; ++a)
+      for (std::size_t b = a + 1; b < nc; ++b)
+        if (!(a == 0 && b == nc - 1))
+          fit[kind][a][b] = simple_fit(q, c[a], c[b], kind == 1, a == 0 ? fixed_front : true,
+                                       b == nc - 1 ? fixed_back : true, s);
+  // cost[k][b][kind]: the best k + 1 parts from candidate 0 to b, the last of `kind`.
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<std::array<double, 2>>> cost(parts, std::vector<std::array<double, 2>>(nc, {infinity, infinity}));
+  std::vector<std::vector<std::array<std::size_t, 2>>> from(parts, std::vector<std::array<std::size_t, 2>>(nc, {0, 0}));
+  // An arc is one where no line fits at the noise level.
+  for (int kind = 0; kind < 2; ++kind)
+    for (std::size_t b = 1; b < nc; ++b)
+      if (fit[kind][0][b].ok && !(kind == 1 && fit[0][0][b].ok)) cost[0][b][kind] = fit[kind][0][b].cost + penalty;
+  for (std::size_t k = 1; k < parts; ++k)
+    for (int kind = 0; kind < 2; ++kind)
+      for (std::size_t b = 1; b < nc; ++b)
+        for (std::size_t a = 1; a < b; ++a) {
+          const double before = cost[k - 1][a][1 - kind];
+          if (!(before < infinity) || !fit[kind][a][b].ok || (kind == 1 && fit[0][a][b].ok)) continue;
+          // Neighbours that fit as one line or one arc need no split between them.
+          const std::size_t start = k == 1 ? 0 : from[k - 1][a][1 - kind];
+          if (fit[0][start][b].ok || fit[1][start][b].ok) continue;
+          // The line is straight beside the arc: a circle through its own
+          // vertices bends much less (on a helix or an ellipse it does not),
+          // by more than the jitter of its vertices can explain.
+          const Simple_fit& line = kind == 0 ? fit[0][a][b] : fit[0][start][a];
+          const Simple_fit& arc = kind == 0 ? fit[1][start][a] : fit[1][a][b];
+          if (!(line.curvature + straight_margin * line.curvature_error < straight_ratio * arc.curvature)) continue;
+          const double total = before + fit[kind][a][b].cost + penalty;
+          if (total < cost[k][b][kind] * (1 - relative_tie)) {
+            cost[k][b][kind] = total;
+            from[k][b][kind] = a;
+          }
+        }
+  double best = infinity;
+  std::size_t best_k = 0;
+  int best_kind = 0;
+  for (std::size_t k = 1; k < parts; ++k)
+    for (int kind = 0; kind < 2; ++kind)
+      if (cost[k][nc - 1][kind] < best * (1 - relative_tie)) {
+        best = cost[k][nc - 1][kind];
+        best_k = k;
+        best_kind = kind;
+      }
+  if (!(best < infinity)) return none_found;
+  std::vector<std::size_t> splits;
+  for (std::size_t k = best_k, b = nc - 1; k > 0; --k) {
+    b = from[k][b][best_kind];
+    splits.push_back(c[b]);
+    best_kind = 1 - best_kind;
+  }
+  std::reverse(splits.begin(), splits.end());
+  return splits;
+}
+
+// How far, in tolerances, the tangent point of a split where the curvature
+// changes may lie from the vertex where the piece was split.
+constexpr double tangent_reach = 4.0;
+
+// The point where a line and an arc, or two arcs, fitted on either side of a
+// split where the curvature changes touch: on a line, the foot of the
+// perpendicular from the center, with its projection onto the circle; on two
+// circles, their points on the line of the centers nearest to the former
+// junction `j0`; the mean of the two points.  The vertex where the piece was
+// split is uncertain along the curve by about sqrt(2 R e) for a radius R and
+// residuals e, since the circle leaves its tangent only quadratically; the
+// tangent point of the fitted primitives is not.  False when the primitives
+// give no such point (two lines, a line through the center, concentric arcs).
+inline bool tangent_point(const Primitive& a, const Primitive& b, const V3& j0, V3& x)
+{
+  auto on_circle = [](const Primitive& c, const V3& towards, V3& q) {
+    V3 d = towards - c.center;
+    d -= d.dot(c.normal) * c.normal;
+    if (!(d.norm() > 1e-9 * c.radius)) return false;
+    q = c.center + c.radius * d.normalized();
+    return true;
+  };
+  if (a.kind == Kind::spline || b.kind == Kind::spline || (a.kind == Kind::line && b.kind == Kind::line))
+    return false;
+  if (a.kind == Kind::line || b.kind == Kind::line) {
+    const Primitive& line = a.kind == Kind::line ? a : b;
+    const Primitive& arc = a.kind == Kind::line ? b : a;
+    const V3 d = (line.target - line.source).normalized();
+    const V3 foot = line.source + (arc.center - line.source).dot(d) * d;
+    V3 q;
+    if (!d.allFinite() || !on_circle(arc, foot, q)) return false;
+    x = 0.5 * (foot + q);
+    return true;
+  }
+  const V3 axis = b.center - a.center;
+  V3 qa, qb;
+  const V3 ta = (j0 - a.center).dot(axis) >= 0 ? V3(a.center + axis) : V3(a.center - axis);
+  const V3 tb = (j0 - b.center).dot(axis) >= 0 ? V3(b.center + axis) : V3(b.center - axis);
+  if (!on_circle(a, ta, qa) || !on_circle(b, tb, qb)) return false;
+  x = 0.5 * (qa + qb);
+  return true;
+}
+
+// The vertex where a piece is split (`curvature_splits`) is uncertain along
+// the curve by about sqrt(2 R e), the residuals e and the radius R (a circle
+// leaves its tangent only quadratically), so that another jitter of the same
+// curve splits it some vertices away, and the parts then hold vertices of
+// their neighbour's kind.  The tangent point of the fitted parts is not: each
+// split moves to the vertex nearest to it and the parts are refitted, until
+// no split moves (at most `refine_rounds` rounds).  A split moves only to a
+// vertex nearer by more than a tenth of a spacing (two vertices about as near
+// do not take turns), and keeps `fewest_vertices_of_a_part` on either side.
+constexpr int refine_rounds = 3;
+
+inline void refine_splits(const std::vector<V3>& q, std::vector<std::size_t>& splits, bool fixed_front,
+                          bool fixed_back, const Fitting_settings& s)
+{
+  const std::size_t m = fewest_vertices_of_a_part;
+  for (int round = 0; round < refine_rounds; ++round) {
+    std::vector<std::size_t> ends{0};
+    ends.insert(ends.end(), splits.begin(), splits.end());
+    ends.push_back(q.size() - 1);
+    std::vector<Fitted_segment> parts;
+    for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+      Piece piece;
+      piece.points.assign(q.begin() + std::ptrdiff_t(ends[k]), q.begin() + std::ptrdiff_t(ends[k + 1]) + 1);
+      piece.fixed_source = k > 0 || fixed_front;
+      piece.fixed_target = k + 2 < ends.size() || fixed_back;
+      parts.push_back(fit_piece(piece, s));
+    }
+    bool moved = false;
+    for (std::size_t k = 1; k + 1 < ends.size(); ++k) {
+      V3 x;
+      if (!tangent_point(parts[k - 1].primitive, parts[k].primitive, q[ends[k]], x) ||
+          !((x - q[ends[k]]).norm() <= tangent_reach * s.tolerance))
+        continue;
+      std::size_t nearest = ends[k];
+      for (std::size_t i = ends[k - 1] + m - 1; i + m - 1 <= ends[k + 1]; ++i)
+        if ((q[i] - x).norm() < (q[nearest] - x).norm()) nearest = i;
+      if ((q[nearest] - x).norm() < (q[ends[k]] - x).norm() - 0.1 * s.spacing) {
+        splits[k - 1] = ends[k] = nearest; // the next split keeps its distance to this one
+        moved = true;
+      }
+    }
+    if (!moved) return;
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -1090,13 +1390,17 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
 // loop, whose last vertex is then not repeated); then, while two pieces meet
 // at a break flagged in `corner` where the two together fit as one piece, and
 // either their fitted segments turn by less than the corner angle or the one
-// piece has a simpler type, that break is removed: a corner that noise made.  Other breaks stay (the ends, the
-// openings of a loop), and a loop keeps two breaks at least.  `fixed` tells
-// the breaks that are junctions (all but free ends).
+// piece has a simpler type, that break is removed: a corner that noise
+// made.  Other breaks stay (the ends, the openings of a loop), and a loop
+// keeps two breaks at least.  `fixed` tells the breaks that are junctions
+// (all but free ends).  Last, a piece that only a spline fits is split where
+// its curvature changes (`curvature_splits`, the splits moved to the tangent
+// points by `refine_splits`), when every part then fits as a line or an arc;
+// those breaks are flagged in `smooth` (the segments meet tangentially there).
 inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, bool cyclic,
                                                       std::vector<std::size_t>& breaks, std::vector<char>& corner,
-                                                      std::vector<char>& fixed, std::size_t polyline,
-                                                      const Fitting_settings& s)
+                                                      std::vector<char>& fixed, std::vector<char>& smooth,
+                                                      std::size_t polyline, const Fitting_settings& s)
 {
   auto is_fixed = [&](std::size_t index) {
     const std::size_t b = std::size_t(std::find(breaks.begin(), breaks.end(), index) - breaks.begin());
@@ -1147,6 +1451,42 @@ inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, 
       merged = true;
     }
   }
+  smooth.assign(breaks.size(), 0);
+  for (std::size_t b = 0; b < (cyclic ? breaks.size() : breaks.size() - 1); ++b) {
+    const std::size_t from = breaks[b], to = breaks[(b + 1) % breaks.size()];
+    if (fitted(from, to).primitive.kind != Kind::spline) continue;
+    const std::vector<V3> q = piece_points(from, to);
+    std::vector<std::size_t> splits = curvature_splits(q, is_fixed(from), is_fixed(to), s);
+    if (splits.empty()) continue;
+    refine_splits(q, splits, is_fixed(from), is_fixed(to), s);
+    const std::ptrdiff_t at = std::ptrdiff_t(b) + 1;
+    for (std::size_t k = splits.size(); k-- > 0;) {
+      breaks.insert(breaks.begin() + at, (from + splits[k]) % p.size());
+      corner.insert(corner.begin() + at, 0);
+      fixed.insert(fixed.begin() + at, 1);
+      smooth.insert(smooth.begin() + at, 1);
+    }
+    // The parts, fitted with their two-sided errors, must all be lines and
+    // arcs in turn, and meet without a corner.
+    bool simple = true;
+    for (std::size_t k = 0; k <= splits.size(); ++k) {
+      const Fitted_segment& part = fitted(breaks[b + k], breaks[(b + k + 1) % breaks.size()]);
+      simple = simple && part.accepted && part.primitive.kind != Kind::spline;
+      if (k == 0 || !simple) continue;
+      const Fitted_segment& previous = fitted(breaks[b + k - 1], breaks[b + k]);
+      const V3 dl = previous.primitive.derivative(1), dr = part.primitive.derivative(0);
+      simple = previous.primitive.kind != part.primitive.kind && dl.norm() > 0 && dr.norm() > 0 &&
+               dl.normalized().dot(dr.normalized()) >= s.corner_cosine;
+    }
+    if (simple) {
+      b += splits.size();
+      continue;
+    }
+    breaks.erase(breaks.begin() + at, breaks.begin() + at + std::ptrdiff_t(splits.size()));
+    corner.erase(corner.begin() + at, corner.begin() + at + std::ptrdiff_t(splits.size()));
+    fixed.erase(fixed.begin() + at, fixed.begin() + at + std::ptrdiff_t(splits.size()));
+    smooth.erase(smooth.begin() + at, smooth.begin() + at + std::ptrdiff_t(splits.size()));
+  }
   std::vector<Fitted_segment> result;
   const std::size_t nb = breaks.size();
   for (std::size_t b = 0; b < (cyclic ? nb : nb - 1); ++b) result.push_back(fitted(breaks[b], breaks[(b + 1) % nb]));
@@ -1160,6 +1500,7 @@ struct Fitted_network
 {
   std::vector<Fitted_segment> segments;
   std::vector<V3> junctions;
+  std::vector<char> tangent; // per junction: a split where the curvature changes
 };
 
 inline std::array<double, 3> key(const V3& p) { return {p.x(), p.y(), p.z()}; }
@@ -1169,7 +1510,7 @@ inline std::array<double, 3> key(const V3& p) { return {p.x(), p.y(), p.z()}; }
 // junction, and so do the corners where a polyline is split; the junctions
 // are then re-estimated from the fitted segments and every segment's ends
 // moved onto them, so that the segments of one junction share its point.
-inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, const Fitting_settings& s)
+inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, const Fitting_settings& settings)
 {
   Fitted_network result;
   std::vector<std::vector<V3>> polylines;
@@ -1196,19 +1537,25 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
     if (found != junction_id.end()) return found->second;
     junction_id.emplace(key(p), result.junctions.size());
     result.junctions.push_back(p);
+    result.tangent.push_back(0);
     return result.junctions.size() - 1;
   };
   for (const std::vector<V3>& p : polylines) {
     junction_at(p.front());
     junction_at(p.back());
   }
-  auto new_junction = [&](const V3& p) {
+  auto new_junction = [&](const V3& p, bool tangent) {
     result.junctions.push_back(p);
+    result.tangent.resize(result.junctions.size(), 0);
+    result.tangent.back() = tangent;
     return result.junctions.size() - 1;
   };
 
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<V3>& p = polylines[k];
+    Fitting_settings s = settings;
+    s.noise = noise_level(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p, closed(p), settings);
+    std::vector<char> smooth;
     if (!closed(p)) {
       // A polyline that is one line or one arc has no corner worth the name.
       Piece whole;
@@ -1226,11 +1573,11 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
       corner.push_back(0);
       fixed.insert(fixed.begin(), junction_at(p.front()) != none);
       fixed.push_back(junction_at(p.back()) != none);
-      std::vector<Fitted_segment> fitted = fit_between_breaks(p, false, breaks, corner, fixed, k, s);
+      std::vector<Fitted_segment> fitted = fit_between_breaks(p, false, breaks, corner, fixed, smooth, k, s);
       std::vector<std::size_t> ids(breaks.size());
       ids.front() = junction_at(p.front());
       ids.back() = junction_at(p.back());
-      for (std::size_t b = 1; b + 1 < breaks.size(); ++b) ids[b] = new_junction(p[breaks[b]]);
+      for (std::size_t b = 1; b + 1 < breaks.size(); ++b) ids[b] = new_junction(p[breaks[b]], smooth[b]);
       for (std::size_t b = 0; b < fitted.size(); ++b) {
         fitted[b].source_junction = ids[b];
         fitted[b].target_junction = ids[b + 1];
@@ -1274,10 +1621,10 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
       corner.insert(after ? corner.end() : corner.begin(), 0);
     }
     std::vector<char> fixed(breaks.size(), 1);
-    std::vector<Fitted_segment> fitted = fit_between_breaks(loop, true, breaks, corner, fixed, k, s);
+    std::vector<Fitted_segment> fitted = fit_between_breaks(loop, true, breaks, corner, fixed, smooth, k, s);
     std::vector<std::size_t> ids;
-    for (std::size_t b : breaks)
-      ids.push_back(b == 0 && front_junction != none ? front_junction : new_junction(loop[b]));
+    for (std::size_t b = 0; b < breaks.size(); ++b)
+      ids.push_back(breaks[b] == 0 && front_junction != none ? front_junction : new_junction(loop[breaks[b]], smooth[b]));
     for (std::size_t b = 0; b < fitted.size(); ++b) {
       fitted[b].source_junction = ids[b];
       fitted[b].target_junction = ids[(b + 1) % breaks.size()];
@@ -1292,17 +1639,23 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
     if (f.target_junction != none) incident[f.target_junction].push_back(&f);
   }
   std::vector<V3> moved(result.junctions.size());
-  for (std::size_t j = 0; j < result.junctions.size(); ++j)
-    moved[j] = incident[j].empty() ? result.junctions[j] : meeting_point(incident[j], result.junctions[j], s);
+  for (std::size_t j = 0; j < result.junctions.size(); ++j) {
+    moved[j] = incident[j].empty() ? result.junctions[j] : meeting_point(incident[j], result.junctions[j], settings);
+    V3 x;
+    if (result.tangent[j] && incident[j].size() == 2 &&
+        tangent_point(incident[j][0]->primitive, incident[j][1]->primitive, result.junctions[j], x) &&
+        (x - result.junctions[j]).norm() <= tangent_reach * settings.tolerance)
+      moved[j] = x;
+  }
   result.junctions = moved;
   for (Fitted_segment& f : result.segments) {
     const V3 source = f.source_junction != none ? result.junctions[f.source_junction] : f.primitive.source;
     const V3 target = f.target_junction != none ? result.junctions[f.target_junction] : f.primitive.target;
-    move_ends(f, source, target, s);
+    move_ends(f, source, target, settings);
     // The error of the final segment, both ways: from the vertices (outliers
     // excepted) to it, and from it to the polyline of the vertices.
     const bool full_circle = f.primitive.kind == Kind::arc && f.primitive.source == f.primitive.target;
-    f.error = two_sided_error(f.primitive, f.points, f.inlier, full_circle, s.spacing);
+    f.error = two_sided_error(f.primitive, f.points, f.inlier, full_circle, settings.spacing);
   }
   return result;
 }
