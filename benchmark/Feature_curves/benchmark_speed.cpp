@@ -304,6 +304,30 @@ void register_benchmarks(std::vector<Cloud>& clouds, const Options& o)
         ->Repetitions(k.repetitions > 0 ? k.repetitions : cloud.repetitions)
         ->Unit(benchmark::kMillisecond);
     }
+    // The speed-up target, measured on pairs: a sequential call, then at once a
+    // parallel one, so that the host's slow and fast spells (this virtual
+    // machine's timings drift by some 25% within minutes) fall on both.
+    if (cloud.name == "armadillo_173k")
+      benchmark::RegisterBenchmark(("speedup_pairs/" + cloud.name).c_str(), [c](benchmark::State& state) {
+        for (auto _ : state) {
+          double wall[2];
+          for (Tag tag : {Tag::SEQ, Tag::PAR}) {
+            const Resident_peak trimmed; // the same start as every other run: malloc_trim
+            const auto t0 = std::chrono::steady_clock::now();
+            benchmark::DoNotOptimize(run_pipeline(c->points, Policy::ELLIPSOID, tag).polylines.size());
+            wall[tag == Tag::PAR] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          }
+          state.SetIterationTime(wall[0] + wall[1]);
+          state.counters["seq_s"] = wall[0];
+          state.counters["par_s"] = wall[1];
+          state.counters["speedup"] = wall[0] / wall[1];
+          state.counters["load1"] = load_average();
+        }
+      })
+        ->UseManualTime()
+        ->Iterations(1)
+        ->Repetitions(11)
+        ->Unit(benchmark::kMillisecond);
     if (o.peers && cloud.vcm)
       benchmark::RegisterBenchmark(("vcm/" + cloud.name).c_str(), [c](benchmark::State& state) {
         measure(state, c->points.size(), [&](benchmark::State& s) {
@@ -742,7 +766,15 @@ struct Report
           os << "| (growing sphere: phase 2) | " << fmt(sp->median("phase2_s")) << " s, "
              << fmt(100 * sp->median("phase2_s") / wall(sp), 1) << "% of its total | |\n";
       }
-      if (par && seq)
+      const Measurement* pairs = find("speedup_pairs/armadillo_173k");
+      if (pairs)
+        line("parallel speed-up >= 1.8 on 2 cores",
+             fmt(pairs->median("speedup"), 2) + ": median over " + std::to_string(pairs->runs.size()) +
+               " pairs of a sequential and a parallel run back to back (sequential " + fmt(pairs->median("seq_s")) +
+               " s, parallel " + fmt(pairs->median("par_s")) + " s; load average " + fmt(pairs->median("load1"), 1) +
+               ")" + (par && seq ? "; from the medians of the two series above: " + fmt(ws / w, 2) : std::string()),
+             pairs->median("speedup") >= 1.8);
+      else if (par && seq)
         line("parallel speed-up >= 1.8 on 2 cores",
              fmt(ws / w, 2) + " (load average during the runs: " + fmt(par->median("load1"), 1) + ")", ws / w >= 1.8);
     }
