@@ -178,7 +178,7 @@ bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
               const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
               Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
 {
-  out.assign(points.size(), Principal_curvatures<GeomTraits>());
+  out.resize(points.size()); // every entry is written below
   k = std::min(k, points.size());
   if (k > graph.k())
     return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(
@@ -299,7 +299,12 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
   const std::size_t n = points.size();
   const double span = end - begin;
   progress.start_step(n, begin, begin + 0.3 * span);
-  if (!measure_scale<ConcurrencyTag>(points, settings, progress, out)) return false;
+  // The curvature array (96 bytes a point, constructed by one thread) is
+  // made while the neighbour graph is built.
+  bool measured = false;
+  run_together<ConcurrencyTag>([&] { measured = measure_scale<ConcurrencyTag>(points, settings, progress, out); },
+                               [&] { out.curvatures.resize(n); });
+  if (!measured) return false;
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
   if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, progress, out.curvatures))
     return false;

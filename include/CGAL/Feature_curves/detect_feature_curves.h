@@ -12,12 +12,14 @@
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/grow_feature_curves.h>
 #include <CGAL/Feature_curves/internal/Default_parameters.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/Feature_curves/select_feature_candidates.h>
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -59,21 +61,38 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   }
 }
 
+// The candidate points and a grid of them, of cell `radius`: what
+// keep_junctions_on_surface() searches.  It does not depend on the curves,
+// so that it can be built while the chainer runs.
+template <class GT>
+struct Candidate_grid
+{
+  std::vector<std::uint32_t> members;
+  std::unique_ptr<const Point_grid<GT>> grid;
+
+  template <class ConcurrencyTag>
+  void build(const std::vector<typename GT::Point_3>& points, const std::vector<Feature_type>& candidates,
+             double radius)
+  {
+    for (std::uint32_t i = 0; i < candidates.size(); ++i)
+      if (candidates[i] != Feature_type::NONE) members.push_back(i);
+    if (!members.empty()) grid = std::make_unique<const Point_grid<GT>>(points, members, radius, ConcurrencyTag());
+  }
+};
+
 // Puts back on the surface the junctions that the chainer placed farther than
 // `radius` from every candidate point: rays of nearly parallel or bending ends
 // can meet in the air, and no corner lies where the cloud has no crease.  Such
 // a junction moves to its nearest candidate, in every curve that shares it.
-template <class ConcurrencyTag, class GT>
+template <class GT>
 std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& points,
-                                      const std::vector<Feature_type>& candidates, double radius,
+                                      const Candidate_grid<GT>& candidates, double radius,
                                       Feature_curve_network<GT>& curves)
 {
   typedef typename GT::Point_3 Point_3;
-  std::vector<std::uint32_t> members;
-  for (std::uint32_t i = 0; i < candidates.size(); ++i)
-    if (candidates[i] != Feature_type::NONE) members.push_back(i);
+  const std::vector<std::uint32_t>& members = candidates.members;
   if (members.empty() || curves.junctions.empty()) return 0;
-  const Point_grid<GT> grid(points, members, radius, ConcurrencyTag());
+  const Point_grid<GT>& grid = *candidates.grid;
   std::size_t moved = 0;
   for (Point_3& junction : curves.junctions) {
     bool near = false;
@@ -240,8 +259,11 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   // Phase 4: chaining.
   {
     internal::Phase_timer timer(stats.phase_seconds[3]);
-    internal::Curve_chainer<GT>(chaining).run(curves);
-    internal::keep_junctions_on_surface<ConcurrencyTag>(pts, candidates, stats.neighbor_radius, curves);
+    internal::Candidate_grid<GT> surface;
+    internal::run_together<ConcurrencyTag>(
+      [&] { internal::Curve_chainer<GT>(chaining).run(curves); },
+      [&] { surface.template build<ConcurrencyTag>(pts, candidates, stats.neighbor_radius); });
+    internal::keep_junctions_on_surface(pts, surface, stats.neighbor_radius, curves);
   }
   if (!progress.report(1.0)) return interrupted();
 

@@ -7,6 +7,7 @@
 #include <CGAL/Feature_curves/Principal_curvatures.h>
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/internal/Crease_locator.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/for_each.h>
@@ -14,14 +15,9 @@
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_invoke.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -227,16 +223,8 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
   auto grow = [&](Feature_type type, Feature_curve_network<GeomTraits>& out) {
     Curve_grower<GeomTraits>(points, curvatures, features, neighbor_radius).grow(type, out);
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-    tbb::parallel_invoke([&] { grow(Feature_type::RIDGE, network); },
-                         [&] { grow(Feature_type::VALLEY, valleys); });
-  else
-#endif
-  {
-    grow(Feature_type::RIDGE, network);
-    grow(Feature_type::VALLEY, valleys);
-  }
+  run_together<ConcurrencyTag>([&] { grow(Feature_type::RIDGE, network); },
+                               [&] { grow(Feature_type::VALLEY, valleys); });
   for (std::size_t c = 0; c < valleys.polylines.size(); ++c) {
     network.polylines.push_back(std::move(valleys.polylines[c]));
     network.types.push_back(valleys.types[c]);

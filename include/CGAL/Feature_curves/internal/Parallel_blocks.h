@@ -1,6 +1,6 @@
-// The two parallel building blocks the phases share: a loop over [0, n) cut
-// into fixed blocks, and a sort, each run in parallel with Parallel_tag and
-// giving the same result with either tag.
+// The parallel building blocks the phases share: a loop over [0, n) cut into
+// fixed blocks, two tasks at once, and a sort, each run in parallel with
+// Parallel_tag and giving the same result with either tag.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
 #define CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
 
@@ -8,6 +8,7 @@
 #include <CGAL/tags.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 #endif
 
@@ -32,6 +33,21 @@ void for_each_block(std::size_t n, std::size_t block, const F& f)
     f(b * block, std::min(n, (b + 1) * block));
     return true;
   });
+}
+
+// f() and g(), at once with Parallel_tag (each may run parallel loops of
+// its own), one after the other otherwise.
+template <class ConcurrencyTag, class F, class G>
+void run_together(const F& f, const G& g)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if (std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+    tbb::parallel_invoke(f, g);
+    return;
+  }
+#endif
+  f();
+  g();
 }
 
 // std::sort, or tbb::parallel_sort with Parallel_tag: the same order when
