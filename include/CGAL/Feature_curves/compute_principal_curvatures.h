@@ -15,7 +15,6 @@
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/for_each.h>
 #include <CGAL/tags.h>
 
 #include <cmath>
@@ -184,12 +183,9 @@ bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
     return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(
       points, k, progress,
       [&](std::uint32_t i, const std::uint32_t* row) { out[i] = fit_jet_at<GeomTraits>(row, points, k, settings); });
-  std::vector<std::uint32_t> all(points.size());
-  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-  CGAL::for_each<ConcurrencyTag>(all, [&](std::uint32_t i) {
-    if (!progress.advance()) return false;
-    out[i] = fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, settings);
-    return true;
+  for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end && progress.advance(); ++i)
+      out[i] = fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, settings);
   });
   return !progress.interrupted();
 }

@@ -41,14 +41,14 @@ bool is_finite_point(const Point_3& p)
          std::isfinite(CGAL::to_double(p.z()));
 }
 
-// The position of each point along a Morton (Z-order) curve through its
-// bounding box, 10 bits per axis.  Equal points get equal keys.  The grid is
+// Each point's position along a Morton (Z-order) curve through its bounding
+// box, 10 bits per axis, paired with the point's index.  Equal points get equal keys.  The grid is
 // coarse on purpose: with cells far wider than the rounding of coordinates,
 // a translated or rounded copy of a cloud falls into the same cells, hence
 // into the same order, and gives the same curves (the order still breaks
 // ties); within a cell the coordinates decide.
 template <class ConcurrencyTag, class Point_3>
-std::vector<std::uint64_t> morton_keys(const std::vector<Point_3>& points)
+std::vector<std::pair<std::uint64_t, std::uint32_t>> morton_keyed(const std::vector<Point_3>& points)
 {
   // The bounding box, by blocks then over the blocks (min and max are exact:
   // the same box in any order).
@@ -82,7 +82,7 @@ std::vector<std::uint64_t> morton_keys(const std::vector<Point_3>& points)
     v = (v | v << 2) & 0x1249249249249249ull;
     return v;
   };
-  std::vector<std::uint64_t> keys(points.size());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
   for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       std::uint64_t key = 0;
@@ -91,10 +91,10 @@ std::vector<std::uint64_t> morton_keys(const std::vector<Point_3>& points)
         const double cell = std::min(cells, (CGAL::to_double(points[i][a]) - lo[a]) * scale[a]);
         key |= spread(std::uint64_t(cell >= 0 ? cell : 0.0)) << a;
       }
-      keys[i] = key;
+      keyed[i] = {key, std::uint32_t(i)};
     }
   });
-  return keys;
+  return keyed;
 }
 
 // With Parallel_tag the sort runs in parallel, to the same result (the
@@ -124,14 +124,7 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
   // mostly neighbours in memory for every later phase.
   // (key, index) pairs, sorted in place: the keys are read from the array
   // being sorted, not looked up through the indices.
-  const std::size_t block = 16384;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
-  {
-    const std::vector<std::uint64_t> key = morton_keys<ConcurrencyTag>(points);
-    for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) keyed[i] = {key[i], std::uint32_t(i)};
-    });
-  }
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed = morton_keyed<ConcurrencyTag>(points);
   auto less = [&](const std::pair<std::uint64_t, std::uint32_t>& a, const std::pair<std::uint64_t, std::uint32_t>& b) {
     if (a.first != b.first) return a.first < b.first;
     const Point_3 &p = points[a.second], &q = points[b.second];
@@ -143,21 +136,20 @@ Input_points<GeomTraits> read_input_points(const PointRange& range, PointMap poi
   sort_with<ConcurrencyTag>(keyed.begin(), keyed.end(), less);
   // Each block counts the groups that start in it, then writes its
   // representatives and indices from its offset.
-  const std::size_t blocks = (points.size() + block - 1) / block;
+  const std::size_t block = 16384;
   auto starts_group = [&](std::size_t i) {
     return i == 0 || points[keyed[i].second] != points[keyed[i - 1].second];
   };
-  std::vector<std::size_t> offset(blocks + 1, 0);
-  for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
-    std::size_t count = 0;
-    for (std::size_t i = begin; i < end; ++i) count += starts_group(i);
-    offset[begin / block + 1] = count;
-  });
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  const std::vector<std::size_t> offset = block_offsets<ConcurrencyTag>(
+    points.size(), block, [&](std::size_t begin, std::size_t end) {
+      std::size_t count = 0;
+      for (std::size_t i = begin; i < end; ++i) count += starts_group(i);
+      return count;
+    });
 
   Input_points<GeomTraits> result;
   result.unique_index.resize(points.size());
-  result.unique_points.resize(offset[blocks]);
+  result.unique_points.resize(offset.back());
   for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
     std::size_t group = offset[begin / block];
     for (std::size_t i = begin; i < end; ++i) {

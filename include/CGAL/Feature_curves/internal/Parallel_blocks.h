@@ -1,5 +1,5 @@
 // The parallel building blocks the phases share: a loop over [0, n) cut into
-// fixed blocks, two tasks at once, and a sort, each run in parallel with
+// fixed blocks and the offsets of their outputs, two tasks at once, and a sort, each run in parallel with
 // Parallel_tag and giving the same result with either tag.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
 #define CGAL_FEATURE_CURVES_INTERNAL_PARALLEL_BLOCKS_H
@@ -33,6 +33,20 @@ void for_each_block(std::size_t n, std::size_t block, const F& f)
     f(b * block, std::min(n, (b + 1) * block));
     return true;
   });
+}
+
+// Where the output of each block starts when block [begin, end) of
+// for_each_block writes count(begin, end) items: one offset per block, then
+// the total.  The counts run in parallel with Parallel_tag.
+template <class ConcurrencyTag, class Count>
+std::vector<std::size_t> block_offsets(std::size_t n, std::size_t block, const Count& count)
+{
+  std::vector<std::size_t> offset((n + block - 1) / block + 1, 0);
+  for_each_block<ConcurrencyTag>(n, block, [&](std::size_t begin, std::size_t end) {
+    offset[begin / block + 1] = count(begin, end);
+  });
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  return offset;
 }
 
 // f() and g(), at once with Parallel_tag (each may run parallel loops of

@@ -1071,13 +1071,12 @@ inline bool tangent_point(const Primitive& a, const Primitive& b, const V3& j0, 
   return true;
 }
 
-// The vertex where a piece is split (`curvature_splits`) is uncertain along
-// the curve by about sqrt(2 R e), the residuals e and the radius R (a circle
-// leaves its tangent only quadratically), so that another jitter of the same
-// curve splits it some vertices away, and the parts then hold vertices of
-// their neighbour's kind.  The tangent point of the fitted parts is not: each
-// split moves to the vertex nearest to it and the parts are refitted, until
-// no split moves (at most `refine_rounds` rounds).  A split moves only to a
+// The vertex where a piece is split (`curvature_splits`) is uncertain (see
+// tangent_point), so that another jitter of the same curve splits it some
+// vertices away, and the parts then hold vertices of their neighbour's kind.
+// Each split moves to the vertex nearest to the tangent point of the fitted
+// parts, and the parts are refitted, until no split moves (at most
+// `refine_rounds` rounds).  A split moves only to a
 // vertex nearer by more than a tenth of a spacing (two vertices about as near
 // do not take turns), and keeps `fewest_vertices_of_a_part` on either side.
 constexpr int refine_rounds = 3;

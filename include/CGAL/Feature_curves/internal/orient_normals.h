@@ -20,7 +20,6 @@
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
-#include <CGAL/for_each.h>
 #include <CGAL/tags.h>
 
 #include <algorithm>
@@ -73,13 +72,10 @@ Uninitialized_vector<std::uint64_t> weighted_tree_edges(const std::vector<typena
   // Chosen slots of each point as a bit mask, counted by chunks of points,
   // then filled, each chunk into its own range: e ascends.
   std::vector<std::uint16_t> slots(n, 0);
-  const std::size_t chunk = 4096, chunks = (n + chunk - 1) / chunk;
-  std::vector<std::size_t> offset(chunks + 1, 0);
-  std::vector<std::uint32_t> all_chunks(chunks);
-  std::iota(all_chunks.begin(), all_chunks.end(), 0u);
-  CGAL::for_each<ConcurrencyTag>(all_chunks, [&](std::uint32_t c) {
+  const std::size_t chunk = 4096;
+  const std::vector<std::size_t> offset = block_offsets<ConcurrencyTag>(n, chunk, [&](std::size_t begin, std::size_t end) {
     std::size_t count = 0;
-    for (std::uint32_t i = std::uint32_t(c * chunk); i < std::min(n, (c + 1) * chunk); ++i) {
+    for (std::uint32_t i = std::uint32_t(begin); i < end; ++i) {
       if (!has_normal[i]) continue;
       for (std::size_t j = 1; j <= degree; ++j) {
         const std::uint32_t other = graph.neighbors(i)[j];
@@ -89,14 +85,12 @@ Uninitialized_vector<std::uint64_t> weighted_tree_edges(const std::vector<typena
         }
       }
     }
-    offset[c + 1] = count;
-    return true;
+    return count;
   });
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  Uninitialized_vector<std::uint64_t> edges(offset[chunks]); // every entry written below
-  CGAL::for_each<ConcurrencyTag>(all_chunks, [&](std::uint32_t c) {
-    std::size_t out = offset[c];
-    for (std::uint32_t i = std::uint32_t(c * chunk); i < std::min(n, (c + 1) * chunk); ++i)
+  Uninitialized_vector<std::uint64_t> edges(offset.back()); // every entry written below
+  for_each_block<ConcurrencyTag>(n, chunk, [&](std::size_t begin, std::size_t end) {
+    std::size_t out = offset[begin / chunk];
+    for (std::uint32_t i = std::uint32_t(begin); i < end; ++i)
       for (std::size_t j = 1; j <= degree; ++j) {
         if (!(slots[i] >> (j - 1) & 1u)) continue;
         const std::uint32_t other = graph.neighbors(i)[j];
@@ -106,7 +100,6 @@ Uninitialized_vector<std::uint64_t> weighted_tree_edges(const std::vector<typena
         std::memcpy(&bits, &weight, sizeof bits);
         edges[out++] = (std::uint64_t(bits) << 32) | std::uint64_t(i) << slot_bits | std::uint64_t(j - 1);
       }
-    return true;
   });
   return edges;
 }
