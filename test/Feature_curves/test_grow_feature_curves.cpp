@@ -2,6 +2,7 @@
 // feature points whose curvatures are built by hand, so that the answer (the
 // centre line of each band) is known exactly.
 #include <CGAL/Feature_curves/grow_feature_curves.h>
+#include <CGAL/Feature_curves/internal/Crease_locator.h>
 
 #include "feature_shapes.h"
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -267,4 +269,70 @@ TEST(GrowFeatureCurves, InconsistentSizesAndBadRadiusAreRefused)
 
   // The control: the same input with a valid radius is accepted.
   EXPECT_NO_THROW(FC::grow_feature_curves(f.points, f.curvatures, f.features, np));
+}
+
+// The crest placement (internal::Crease_locator) on roofs of slope 1 whose
+// ridges run along y.  Noisy heights (sigma 0.05) on a grid of step 0.1; the
+// locator's ball of radius 2 around a vertex near the crest.
+namespace {
+
+struct Roofs
+{
+  std::vector<Point_3> points;
+  std::vector<Curvatures> curvatures;
+};
+
+// Heights max over the ridges c of 1 - |x - c|, on [-4, 4] x [-3, 3].
+Roofs roofs(const std::vector<double>& ridges, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  Roofs r;
+  for (int i = -40; i <= 40; ++i)
+    for (int j = -30; j <= 30; ++j) {
+      const double x = 0.1 * i, y = 0.1 * j;
+      double z = -std::numeric_limits<double>::infinity();
+      for (double c : ridges) z = std::max(z, 1 - std::abs(x - c));
+      z += noise(rng);
+      r.points.emplace_back(x, y, z);
+      Curvatures k;
+      k.normal = Vector_3(0, 0, 1);
+      k.valid = true;
+      r.curvatures.push_back(k);
+    }
+  return r;
+}
+
+// The crest found from a vertex `offset` across the ridge at x = `ridge`.
+Point_3 locate_crest(const Roofs& r, double ridge, double offset)
+{
+  const FC::internal::Crease_locator<Kernel> locator(r.points, r.curvatures, 2.0);
+  return locator.locate(Point_3(ridge + offset, 0, 1 - std::abs(offset)), Vector_3(0, 1, 0), Feature_type::RIDGE);
+}
+
+} // namespace
+
+// Analytic answer: the crest at (c, 0, 1), from a vertex 0.3 off it.
+TEST(CreaseLocator, LoneRidgeIsPlacedOnItsCrest)
+{
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Point_3 p = locate_crest(roofs({-1.0}, seed), -1.0, 0.3);
+    EXPECT_NEAR(CGAL::to_double(p.x()), -1.0, 0.05) << "seed " << seed;
+    EXPECT_NEAR(CGAL::to_double(p.z()), 1.0, 0.05) << "seed " << seed;
+  }
+}
+
+// A second ridge 2.5 away (1.25 radii), the valley between them: the ball
+// spans the slope beyond the valley, which rises again.  The wedge fitted to
+// all those points put the crest up to 0.13 off (from a vertex on it); the
+// wedge fitted to the points it explains stays within 0.08 of it, from a
+// vertex on the crest or 0.3 outside it.
+TEST(CreaseLocator, NearbyParallelRidgePullsTheCrestLittle)
+{
+  for (unsigned seed = 1; seed <= 5; ++seed)
+    for (double offset : {0.0, -0.3}) {
+      const Point_3 p = locate_crest(roofs({-1.25, 1.25}, seed), -1.25, offset);
+      EXPECT_NEAR(CGAL::to_double(p.x()), -1.25, 0.08) << "seed " << seed << ", offset " << offset;
+      EXPECT_NEAR(CGAL::to_double(p.z()), 1.0, 0.08) << "seed " << seed << ", offset " << offset;
+    }
 }
