@@ -220,7 +220,7 @@ private:
   // robust deviations (1.4826 times the median absolute residual: the
   // deviation of Gaussian noise), chosen again from all the points each round,
   // up to `trim_rounds` rounds.  Measured on the accuracy suite at 0.6% noise
-  // (F1 at 2 spacings): fandisk 0.24 -> 0.70, the graded cylinder 0.27 -> 0.89.
+  // (F1 at 2 spacings): fandisk 0.24 -> 0.71, the graded cylinder 0.27 -> 0.91.
   Profile_fit trimmed_wedge(const Profile& profile) const
   {
     Profile_fit fit = fit_wedge(profile, profile);
