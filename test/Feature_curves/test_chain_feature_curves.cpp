@@ -304,3 +304,23 @@ TEST(ChainFeatureCurves, BadParametersAreRefused)
   Network net = good;
   EXPECT_NO_THROW(FC::chain_feature_curves(net, FP::combine(radius, FP::gap_cone_angle(45.0))));
 }
+
+// A closed curve brings two ends to its closing point: a curve ending there
+// makes a junction of three branches, two curves ending there one of four,
+// and neither is merged with the other through the loop's point.
+TEST(ChainFeatureCurves, CurvesEndingAtTheClosingPointOfALoopMakeAJunction)
+{
+  const Point_3 p(5 * omega, 0, 0);
+  Polyline loop = circle_arc(Point_3(0, 0, 0), 5 * omega, 0, 2 * 3.14159265358979323846, 40);
+  loop.front() = loop.back() = p;
+  const Polyline out = straight_polyline(p, Point_3(5 * omega, 0, 8 * omega), 0.5 * omega);
+  const Polyline down = straight_polyline(p, Point_3(5 * omega, 0, -8 * omega), 0.5 * omega);
+  for (bool both : {false, true}) {
+    Network net = both ? make_network({loop, out, down}) : make_network({loop, out});
+    chain(net);
+    ASSERT_EQ(net.polylines.size(), both ? 3u : 2u) << (both ? "two curves" : "one curve");
+    ASSERT_EQ(net.junctions.size(), 1u) << (both ? "two curves" : "one curve");
+    EXPECT_TRUE(net.junctions[0] == p);
+    EXPECT_TRUE(junctions_are_consistent(net));
+  }
+}

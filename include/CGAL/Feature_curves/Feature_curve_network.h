@@ -38,7 +38,8 @@ struct Detection_statistics
   `types[i]`.  Curves that meet (at a bridged gap, a T-junction or a corner
   where three creases meet) share the identical point as an end point, and
   `junctions` lists the points where three or more curve ends meet.  A closed
-  curve has `front() == back()`.
+  curve has `front() == back()`, and brings two ends to that point: a curve
+  ending there makes a junction with it.
 */
 template <class GeomTraits>
 struct Feature_curve_network

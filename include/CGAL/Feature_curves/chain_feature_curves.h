@@ -90,12 +90,13 @@ public:
     network.junctions = junctions(network.polylines);
   }
 
-  // Points where three or more curve ends meet.
+  // Points where three or more curve ends meet, a closed curve bringing two
+  // to its closing point: a curve that ends there branches off the loop.
   static std::vector<Point_3> junctions(const std::vector<Polyline>& polylines)
   {
     std::map<std::array<double, 3>, std::size_t> count;
     for (const Polyline& p : polylines) {
-      if (p.size() < 2 || p.front() == p.back()) continue;
+      if (p.size() < 2) continue;
       ++count[key(p.front())];
       ++count[key(p.back())];
     }
@@ -603,10 +604,16 @@ private:
       ends_at[key(p.front())].emplace_back(c, false);
       ends_at[key(p.back())].emplace_back(c, true);
     }
+    // The closing points of loops: two curves ending there branch off the
+    // loop and are not one curve through it.
+    std::set<Key> loop_points;
+    for (const Polyline& p : m_polylines)
+      if (is_closed(p)) loop_points.insert(key(p.front()));
     std::set<Key> pending;
     for (const auto& entry : ends_at) pending.insert(pending.end(), entry.first);
     std::vector<char> merged_away(m_polylines.size(), 0);
     auto forget = [&](std::size_t c) { // c closed: its ends no longer count
+      loop_points.insert(key(m_polylines[c].front()));
       for (const Key& k : {key(m_polylines[c].front()), key(m_polylines[c].back())}) {
         auto& list = ends_at[k];
         list.erase(std::remove_if(list.begin(), list.end(), [&](const Curve_end& e) { return e.first == c; }),
@@ -618,7 +625,7 @@ private:
       const Key at = *pending.begin();
       pending.erase(pending.begin());
       std::vector<Curve_end>& list = ends_at[at];
-      if (list.size() != 2) continue;
+      if (list.size() != 2 || loop_points.count(at)) continue;
       const auto [a, a_back] = list[0];
       const auto [b, b_back] = list[1];
       if (a == b) { // both ends of one curve: close it

@@ -201,16 +201,17 @@ inline std::size_t near_miss_ends(const std::vector<Polyline>& polylines, double
 }
 
 // Whether `network.junctions` lists exactly the points where three or more
-// ends of open polylines meet (identical points), each once.
+// polyline ends meet (identical points; a closed polyline brings two ends to
+// its closing point), each once.
 inline bool junctions_are_consistent(const Network& network)
 {
   std::vector<Point_3> expected;
   for (const Polyline& l : network.polylines) {
-    if (l.size() < 2 || is_closed(l)) continue;
+    if (l.size() < 2) continue;
     for (const Point_3& e : {l.front(), l.back()}) {
       std::size_t n = 0;
       for (const Polyline& m : network.polylines)
-        if (m.size() >= 2 && !is_closed(m)) n += (m.front() == e) + (m.back() == e);
+        if (m.size() >= 2) n += (m.front() == e) + (m.back() == e);
       if (n >= 3 && std::find(expected.begin(), expected.end(), e) == expected.end()) expected.push_back(e);
     }
   }
