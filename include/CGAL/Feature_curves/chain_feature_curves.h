@@ -598,17 +598,19 @@ private:
     typedef std::array<double, 3> Key;
     typedef std::pair<std::size_t, bool> Curve_end; // (curve, at back), fronts before backs
     std::map<Key, std::vector<Curve_end>> ends_at;
-    for (std::size_t c = 0; c < m_polylines.size(); ++c) {
-      const Polyline& p = m_polylines[c];
-      if (p.size() < 2 || is_closed(p)) continue;
-      ends_at[key(p.front())].emplace_back(c, false);
-      ends_at[key(p.back())].emplace_back(c, true);
-    }
     // The closing points of loops: two curves ending there branch off the
     // loop and are not one curve through it.
     std::set<Key> loop_points;
-    for (const Polyline& p : m_polylines)
-      if (is_closed(p)) loop_points.insert(key(p.front()));
+    for (std::size_t c = 0; c < m_polylines.size(); ++c) {
+      const Polyline& p = m_polylines[c];
+      if (p.size() < 2) continue;
+      if (is_closed(p)) {
+        loop_points.insert(key(p.front()));
+        continue;
+      }
+      ends_at[key(p.front())].emplace_back(c, false);
+      ends_at[key(p.back())].emplace_back(c, true);
+    }
     std::set<Key> pending;
     for (const auto& entry : ends_at) pending.insert(pending.end(), entry.first);
     std::vector<char> merged_away(m_polylines.size(), 0);

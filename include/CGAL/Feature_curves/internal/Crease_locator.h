@@ -187,21 +187,23 @@ private:
   // residuals at every point of `all`.
   Profile_fit fit_wedge(const Profile& used, const Profile& all, const double* near = nullptr) const
   {
-    auto fit_at = [&](double u0, const Profile* residuals_at) {
-      Eigen::Vector3d c;
-      Profile_fit fit = least_squares<3>(used, residuals_at, [&](double x) {
+    auto basis_at = [&](double u0) {
+      return [u0, this](double x) {
         const double t = (x - u0) / m_radius;
         return Eigen::Vector3d(1, std::min(0.0, t), std::max(0.0, t));
-      }, c);
-      fit.crest = fit.ok && c[1] > 0 && c[2] < 0;
-      fit.u = u0;
-      fit.h = c[0];
-      return fit;
+      };
     };
     Profile_fit best;
+    Eigen::Vector3d best_c;
     auto evaluate = [&](double u0) {
-      Profile_fit fit = fit_at(u0, nullptr);
-      if (fit.crest && (!best.crest || fit.squares < best.squares)) best = fit;
+      Eigen::Vector3d c;
+      Profile_fit fit = least_squares<3>(used, nullptr, basis_at(u0), c);
+      fit.crest = fit.ok && c[1] > 0 && c[2] < 0;
+      if (!fit.crest || (best.crest && !(fit.squares < best.squares))) return;
+      best = fit;
+      best.u = u0;
+      best.h = c[0];
+      best_c = c;
     };
     const double half = 0.5 * m_radius, step = half / 10;
     if (!near)
@@ -209,7 +211,11 @@ private:
     const double coarse = near ? *near : best.u;
     if (!near && !best.crest) return best;
     for (int i = -5; i <= 5; ++i) evaluate(coarse + i * step / 5);
-    return best.crest ? fit_at(best.u, &all) : best;
+    if (best.crest) { // the residuals of the winner, from its coefficients
+      const auto basis = basis_at(best.u);
+      for (const auto& [x, y] : all) best.residuals.push_back(y - best_c.dot(basis(x)));
+    }
+    return best;
   }
 
   // The wedge fitted to the points of the profile that it explains.  The
