@@ -324,3 +324,27 @@ TEST(ChainFeatureCurves, CurvesEndingAtTheClosingPointOfALoopMakeAJunction)
     EXPECT_TRUE(junctions_are_consistent(net));
   }
 }
+
+// The loop above, with one curve at its closing point p, is also met by a T
+// at its far side: cutting the loop there must not join its two pieces again
+// through p, where the other curve still ends (its end would be left on the
+// inside of the loop, no junction).
+TEST(ChainFeatureCurves, LoopCutByATKeepsTheJunctionAtItsClosingPoint)
+{
+  const Point_3 p(5 * omega, 0, 0), far_side(-5 * omega, 0, 0);
+  Polyline loop = circle_arc(Point_3(0, 0, 0), 5 * omega, 0, 2 * pi, 20); // a vertex at far_side
+  loop.front() = loop.back() = p;
+  const Polyline out = straight_polyline(p, Point_3(5 * omega, 0, 8 * omega), 0.5 * omega);
+  const Polyline bar = straight_polyline(Point_3(-13 * omega, 0, 0), Point_3(-6 * omega, 0, 0), 0.5 * omega);
+  Network net = make_network({loop, out, bar});
+  chain(net);
+  EXPECT_EQ(net.statistics.t_junctions, 1u);
+  EXPECT_EQ(ends_on_curve_insides(net), 0u);
+  ASSERT_EQ(net.polylines.size(), 4u); // two halves of the loop, out, bar
+  ASSERT_EQ(net.junctions.size(), 2u);
+  const bool at_p = net.junctions[0] == p || net.junctions[1] == p;
+  const double far = std::min(distance(net.junctions[0], far_side), distance(net.junctions[1], far_side));
+  EXPECT_TRUE(at_p);
+  EXPECT_LT(far, 1e-9 * omega);
+  EXPECT_TRUE(junctions_are_consistent(net));
+}

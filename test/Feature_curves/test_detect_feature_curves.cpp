@@ -216,9 +216,11 @@ TYPED_TEST(DetectFeatureCurvesCube, TwelveCreasesMeetAtTheEightCorners)
   for (std::size_t e = 0; e < f.edge_coverage.size(); ++e) EXPECT_GE(f.edge_coverage[e], 0.9) << "edge " << e;
 
   // Curves that meet share the identical end point (no two distinct ends
-  // within one s), and the junctions are the points where 3 or more ends meet.
+  // within one s), the junctions are the points where 3 or more ends meet,
+  // and no end lies on the inside of another curve.
   EXPECT_EQ(near_miss_ends(net.polylines, s), 0u);
   EXPECT_TRUE(junctions_are_consistent(net));
+  EXPECT_EQ(ends_on_curve_insides(net), 0u);
 
   EXPECT_EQ(net.junctions.size(), 8u);
   EXPECT_EQ(std::set<std::size_t>(f.junction_corner.begin(), f.junction_corner.end()).size(),

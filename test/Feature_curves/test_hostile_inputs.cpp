@@ -141,6 +141,7 @@ void check_sane(const Network& net, const std::vector<Point_3>& points, const st
   EXPECT_EQ(short_polylines, 0u);
   EXPECT_EQ(bad_types, 0u);
   EXPECT_TRUE(junctions_are_consistent(net));
+  EXPECT_EQ(ends_on_curve_insides(net), 0u);
 }
 
 // Either a documented refusal or a sane result.

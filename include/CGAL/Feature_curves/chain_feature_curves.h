@@ -382,16 +382,24 @@ private:
     Point_3 point, tip;
   };
 
+  // The number of curve ends at each point, a closed curve bringing two to
+  // its closing point (as in `junctions`).
+  std::map<std::array<double, 3>, std::size_t> count_ends() const
+  {
+    std::map<std::array<double, 3>, std::size_t> count;
+    for (const Polyline& p : m_polylines) {
+      ++count[key(p.front())];
+      ++count[key(p.back())];
+    }
+    return count;
+  }
+
   // Step 2.  Returns the number of T-junctions made.
   std::size_t join_t_junctions()
   {
-    // Ends that step 1 left alone: not shared with any other end.
-    std::map<std::array<double, 3>, std::size_t> end_count;
-    for (const Polyline& p : m_polylines)
-      if (!is_closed(p)) {
-        ++end_count[key(p.front())];
-        ++end_count[key(p.back())];
-      }
+    // Ends that step 1 left alone: not shared with any other end, nor lying
+    // at the closing point of a loop.
+    const std::map<std::array<double, 3>, std::size_t> end_count = count_ends();
 
     std::vector<Point_3> vertices;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> owner; // (curve, vertex)
@@ -443,7 +451,7 @@ private:
     // A free end that points at the inside of a curve of its type.
     for (const End& e : free_ends()) {
       // A piece shorter than the gap it would bridge is no evidence of a branch.
-      if (end_count[key(e.point)] != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
+      if (end_count.at(key(e.point)) != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
         continue;
       Split found{0, 0, 0, e.point, e.point};
       auto accept = [&](std::size_t c, std::size_t v, const Point_3& x) {
@@ -452,9 +460,13 @@ private:
       if (nearest_inside(e.point, m_settings.maximum_gap, accept, found)) splits.push_back(found);
     }
     // A junction of step 1 that lies on a curve passing through it: the ends
-    // met where that curve runs, so it is split there and joins them.
+    // met where that curve runs, so it is split there and joins them.  Not
+    // the closing point of a loop: the loop could not follow its ends there.
+    std::set<std::array<double, 3>> closing_points;
+    for (const Polyline& p : m_polylines)
+      if (is_closed(p)) closing_points.insert(key(p.front()));
     for (const auto& [tip, count] : end_count) {
-      if (count < 2) continue;
+      if (count < 2 || closing_points.count(tip)) continue;
       const Point_3 junction(tip[0], tip[1], tip[2]);
       Split found{0, 0, 0, junction, junction};
       auto accept = [&](std::size_t c, std::size_t, const Point_3&) {
@@ -515,11 +527,14 @@ private:
       if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= snap)
         sorted[i].point = sorted[i - 1].point;
 
+    const std::map<std::array<double, 3>, std::size_t> end_count = count_ends();
     std::size_t first = 0;
     while (first < sorted.size()) {
       std::size_t last = first;
       while (last < sorted.size() && sorted[last].curve == sorted[first].curve) ++last;
-      split_curve(sorted[first].curve, sorted, first, last);
+      const Polyline& p = m_polylines[sorted[first].curve];
+      const bool others_at_closing_point = is_closed(p) && end_count.at(key(p.front())) > 2;
+      split_curve(sorted[first].curve, sorted, first, last, others_at_closing_point);
       first = last;
     }
 
@@ -539,8 +554,11 @@ private:
     return sorted.size();
   }
 
-  // Cuts a curve at the split points [first, last), sorted along it.
-  void split_curve(std::size_t curve, const std::vector<Split>& splits, std::size_t first, std::size_t last)
+  // Cuts a curve at the split points [first, last), sorted along it.  A
+  // closed curve is also cut at its closing point when other curves end
+  // there (`keep_closing_cut`): that point stays a junction.
+  void split_curve(std::size_t curve, const std::vector<Split>& splits, std::size_t first, std::size_t last,
+                   bool keep_closing_cut)
   {
     const Polyline original = m_polylines[curve];
     std::vector<Polyline> pieces(1);
@@ -560,8 +578,8 @@ private:
     }
     while (!pieces.empty() && pieces.back().size() < 2) pieces.pop_back();
     // A closed curve cut at one place or more opens there: its first and last
-    // pieces join through the old closing vertex.
-    if (is_closed(original) && pieces.size() >= 2) {
+    // pieces join through the old closing vertex, unless that is a junction.
+    if (is_closed(original) && pieces.size() >= 2 && !keep_closing_cut) {
       Polyline joined = pieces.back();
       joined.insert(joined.end(), pieces.front().begin() + 1, pieces.front().end());
       pieces.front() = std::move(joined);

@@ -223,6 +223,26 @@ inline bool junctions_are_consistent(const Network& network)
   return true;
 }
 
+// The shared-vertex contract's other half: no curve end lies on the inside of
+// another curve (off its ends) without that curve being split there.  Returns
+// the number of such ends.
+inline std::size_t ends_on_curve_insides(const Network& network, double eps = 1e-12)
+{
+  std::size_t count = 0;
+  for (const Polyline& l : network.polylines) {
+    if (l.size() < 2) continue;
+    for (const Point_3& e : {l.front(), l.back()})
+      for (const Polyline& m : network.polylines) {
+        if (m.size() < 2 || m.front() == e || m.back() == e) continue;
+        bool inside = false;
+        for (std::size_t i = 1; i < m.size() && !inside; ++i)
+          inside = distance_to_segment(e, m[i - 1], m[i]) <= eps;
+        count += inside;
+      }
+  }
+  return count;
+}
+
 // ---------------------------------------------------------------------------
 // Synthetic polyline layouts.
 
