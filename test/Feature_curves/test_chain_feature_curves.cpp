@@ -133,10 +133,8 @@ TEST(ChainFeatureCurves, StemMeetingABarMakesATJunction)
   Point_3 j;
   ASSERT_TRUE(common_end(net.polylines, j)) << "the three curves share no end point";
   EXPECT_EQ(ends_at(net.polylines, j), 3u);
-  // On the bar (exactly: it is a point of one of its segments), near the foot
-  // of the stem (within omega; a junction may snap to a nearby bar vertex).
-  EXPECT_LE(distance_to_segment(j, bar.front(), bar.back()), 1e-12);
-  EXPECT_LE(distance(j, Point_3(foot_x, 0, 0)), omega);
+  // At the foot of the stem, not at the bar's nearest vertex 0.37 omega away.
+  EXPECT_LE(distance(j, Point_3(foot_x, 0, 0)), 1e-9 * omega);
   ASSERT_EQ(net.junctions.size(), 1u);
   EXPECT_TRUE(net.junctions[0] == j);
   EXPECT_EQ(net.statistics.t_junctions, 1u);
@@ -162,6 +160,28 @@ TEST(ChainFeatureCurves, StemMeetingABarMakesATJunction)
   EXPECT_TRUE(same_polylines(off.polylines, {bar, stem}));
   EXPECT_TRUE(off.junctions.empty());
   EXPECT_EQ(off.statistics.t_junctions, 0u);
+}
+
+// Two parallel stems whose feet on a bar lie 0.3 omega apart (less than a
+// quarter of the maximum gap): they meet the bar at one junction, the foot
+// met first along the bar, and four ends meet there.
+TEST(ChainFeatureCurves, StemsMeetingABarCloseTogetherShareOneJunction)
+{
+  const double d = 1.5 * omega, first_foot = 0.37 * omega, second_foot = 0.67 * omega;
+  const Polyline bar = straight_polyline(Point_3(-5 * omega, 0, 0), Point_3(5 * omega, 0, 0), omega);
+  const Polyline up = straight_polyline(Point_3(first_foot, d, 0), Point_3(first_foot, d + 6 * omega, 0), 0.5 * omega);
+  const Polyline beside =
+      straight_polyline(Point_3(second_foot, d, 0), Point_3(second_foot, d + 6 * omega, 0), 0.5 * omega);
+
+  Network net = make_network({bar, up, beside});
+  chain(net);
+  ASSERT_EQ(net.polylines.size(), 4u);
+  ASSERT_EQ(net.junctions.size(), 1u);
+  const Point_3 j = net.junctions[0];
+  EXPECT_LE(distance(j, Point_3(first_foot, 0, 0)), 1e-9 * omega);
+  EXPECT_EQ(ends_at(net.polylines, j), 4u);
+  EXPECT_EQ(ends_on_curve_insides(net), 0u);
+  EXPECT_TRUE(junctions_are_consistent(net));
 }
 
 // Three curves along +x, +y and +z ending 0.8 omega short of the origin: their

@@ -494,19 +494,11 @@ private:
   // point.  Returns the number of T-junctions made.
   std::size_t apply_splits(std::vector<Split>& splits)
   {
-    // Snap targets to a vertex when close, so that several ends meeting one
-    // curve at about the same place share a single junction.
-    const double snap = 0.25 * m_settings.maximum_gap;
-    for (Split& s : splits) {
-      const Polyline& p = m_polylines[s.curve];
-      for (std::size_t v : {s.segment, s.segment + 1})
-        if (length(p[v] - s.point) <= snap) {
-          s.point = p[v];
-          s.segment = v;
-          s.parameter = 0;
-          break;
-        }
-    }
+    // Targets on one curve closer than this share a single junction (several
+    // ends meeting it at about the same place).  A lone target stays at the
+    // foot of its end, not at the nearest vertex: vertices of a noisy curve
+    // can lie several spacings apart.
+    const double merge_distance = 0.25 * m_settings.maximum_gap;
     // A target on the tip of a moving end would be left behind by it.
     std::map<std::array<double, 3>, char> moving;
     for (const Split& s : splits) moving[key(s.tip)] = 1;
@@ -522,9 +514,8 @@ private:
     });
     std::vector<Split> sorted;
     for (std::size_t i : order) sorted.push_back(kept[i]);
-    // Merge targets on one curve that are within the snap distance.
     for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= snap)
+      if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= merge_distance)
         sorted[i].point = sorted[i - 1].point;
 
     const std::map<std::array<double, 3>, std::size_t> end_count = count_ends();
