@@ -650,6 +650,45 @@ TEST(ComputePrincipalCurvatures, PlaneHasNoCurvature)
   EXPECT_LE(worst_normal, 1e-9);
 }
 
+// Both sides of a thin wall: the planes z = 0 and z = 0.06, sampled every
+// 0.05 (the wall is 1.2 spacings thick, far thinner than a neighbourhood of
+// 24 points), with their outward normals.  With the normals, each fit keeps
+// to its own side, which is a plane: no curvature (1e-8, as a single plane).
+// Without them the fits take both sheets; the curvature this gives is printed.
+TEST(ComputePrincipalCurvatures, NormalMapKeepsTheFitsOnTheirSideOfAThinWall)
+{
+  const double thickness = 0.06;
+  const Surface_sample bottom = sample_height_field(Plane{}, 1.0, 1.0, 0.05, 0.8, 0.0, 17);
+  const Surface_sample top = sample_height_field(Plane{0, 0, thickness}, 1.0, 1.0, 0.05, 0.8, 0.0, 18);
+  std::vector<Point_3> points;
+  std::vector<Vector_3> normals;
+  for (const Point_3& p : bottom.points) {
+    points.push_back(p);
+    normals.emplace_back(0, 0, -1);
+  }
+  for (const Point_3& p : top.points) {
+    points.push_back(p);
+    normals.emplace_back(0, 0, 1);
+  }
+  const auto pwn = with_normals(points, normals);
+  auto worst_curvature = [](const std::vector<Curvatures>& c) {
+    double worst = 0;
+    for (const Curvatures& ci : c) worst = std::max({worst, std::abs(ci.k_max), std::abs(ci.k_min)});
+    return worst;
+  };
+  const auto c = FC::compute_principal_curvatures<CGAL::Sequential_tag>(
+    pwn, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
+  ASSERT_EQ(c.size(), points.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    ASSERT_TRUE(c[i].valid) << "point " << i;
+    EXPECT_GT(c[i].normal * normals[i], 0.999) << "point " << i;
+  }
+  const double across = worst_curvature(FC::compute_principal_curvatures<CGAL::Sequential_tag>(points));
+  std::cout << "thin wall: max |k| = " << worst_curvature(c) << " with its normals, " << across
+            << " without" << std::endl;
+  EXPECT_LE(worst_curvature(c), 1e-8);
+}
+
 // ---------------------------------------------------------------------------
 // Bad input
 

@@ -17,8 +17,10 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -168,6 +170,50 @@ Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std:
   return c;
 }
 
+// The neighbourhoods of the fits, kept on one side of thin walls when the
+// user gave normals: a neighbour whose normal points more than 120 degrees
+// away from the point's lies on the far side of a plate thinner than the
+// neighbourhood (a CAD part's wall a few spacings thick), and is left out.
+// A fit across both sides sees two sheets and takes their gap for noise and
+// for curvature.  A crease (faces meeting at up to 120 degrees between their
+// normals) keeps both its faces.
+template <class GeomTraits>
+class Same_side_rows
+{
+public:
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  // `reference`: one normal per point, or null (rows are then kept whole).
+  explicit Same_side_rows(const std::vector<Vector_3>* reference) : m_reference(reference) {}
+
+  // The row to fit at point i from `row`, its k nearest points (itself
+  // first): `row` when none of them is across a wall, otherwise those on
+  // i's side, copied to `scratch`.  `k` becomes the length of the row
+  // returned.  (Searching further for k points on i's side would double the
+  // cost of phase 1 on such clouds, for fits that half a row already makes.)
+  const std::uint32_t* operator()(std::uint32_t i, const std::uint32_t* row, std::size_t& k,
+                                  std::vector<std::uint32_t>& scratch) const
+  {
+    if (m_reference == nullptr || std::all_of(row, row + k, [&](std::uint32_t j) { return same_side(i, j); }))
+      return row;
+    scratch.clear();
+    std::copy_if(row, row + k, std::back_inserter(scratch), [&](std::uint32_t j) { return same_side(i, j); });
+    k = scratch.size();
+    return scratch.data();
+  }
+
+private:
+  // cos(120 degrees) = -0.5, without a square root: a . b >= -|a| |b| / 2.
+  bool same_side(std::uint32_t i, std::uint32_t j) const
+  {
+    const Vector_3 &a = (*m_reference)[i], &b = (*m_reference)[j];
+    const double dot = CGAL::to_double(a * b);
+    return dot >= 0 || 4 * dot * dot <= CGAL::to_double(a.squared_length() * b.squared_length());
+  }
+
+  const std::vector<Vector_3>* m_reference;
+};
+
 // Fits a jet at every point to its k nearest points: from the rows of
 // `graph` when it holds k, otherwise found again and not stored (a graph of
 // k = 60 on a noisy cloud would take 240 bytes a point).  Normals are left as
@@ -175,28 +221,34 @@ Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std:
 template <class ConcurrencyTag, class GeomTraits>
 bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
               const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
-              Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
+              const Same_side_rows<GeomTraits>& same_side, Progress& progress,
+              std::vector<Principal_curvatures<GeomTraits>>& out)
 {
   out.resize(points.size()); // every entry is written below
   k = std::min(k, points.size());
-  if (k > graph.k())
-    return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(
-      points, k, progress,
-      [&](std::uint32_t i, const std::uint32_t* row) { out[i] = fit_jet_at<GeomTraits>(row, points, k, settings); });
+  auto fit = [&](std::uint32_t i, const std::uint32_t* row) {
+    thread_local std::vector<std::uint32_t> scratch;
+    std::size_t kept = k;
+    const std::uint32_t* fitted = same_side(i, row, kept, scratch);
+    // Too few left on its side for a jet: no curvature (as for collinear points).
+    out[i] = kept >= settings.points_needed() ? fit_jet_at<GeomTraits>(fitted, points, kept, settings)
+                                              : Principal_curvatures<GeomTraits>();
+  };
+  if (k > graph.k()) return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit);
   for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end && progress.advance(); ++i)
-      out[i] = fit_jet_at<GeomTraits>(graph.neighbors(i), points, k, settings);
+    for (std::size_t i = begin; i < end && progress.advance(); ++i) fit(std::uint32_t(i), graph.neighbors(i));
   });
   return !progress.interrupted();
 }
 
 // The noise of the cloud: the median RMS residual of degree-2 fits to the
-// default neighbourhoods of up to 4000 evenly spread points, scaled for the
-// six fitted coefficients.  On clean surfaces it is the (tiny) third-order
-// misfit; creases are too few to move the median.
+// default neighbourhoods of up to 4000 evenly spread points, each scaled for
+// the six fitted coefficients.  On clean surfaces it is the (tiny)
+// third-order misfit; creases are too few to move the median.
 template <class ConcurrencyTag, class GeomTraits>
 double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
-                      const Neighbor_graph<GeomTraits>& graph, std::size_t k)
+                      const Neighbor_graph<GeomTraits>& graph, std::size_t k,
+                      const Same_side_rows<GeomTraits>& same_side)
 {
   // With six points or fewer the quadric interpolates: nothing measures noise.
   if (k <= 6) return 0;
@@ -204,14 +256,20 @@ double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
   const std::size_t step = std::max<std::size_t>(1, points.size() / 4000);
   std::vector<double> residuals((points.size() + step - 1) / step, -1.0); // sample s is point s * step; -1: no fit
   for_each_block<ConcurrencyTag>(residuals.size(), 64, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t s = begin; s < end; ++s)
-      fit_jet_at<GeomTraits>(graph.neighbors(s * step), points, k, quadric, &residuals[s]);
+    for (std::size_t s = begin; s < end; ++s) {
+      thread_local std::vector<std::uint32_t> scratch;
+      std::size_t kept = k;
+      const std::uint32_t* row = same_side(std::uint32_t(s * step), graph.neighbors(s * step), kept, scratch);
+      if (kept <= 6) continue;
+      fit_jet_at<GeomTraits>(row, points, kept, quadric, &residuals[s]);
+      if (residuals[s] >= 0) residuals[s] *= std::sqrt(double(kept) / double(kept - 6));
+    }
   });
   residuals.erase(std::remove_if(residuals.begin(), residuals.end(), [](double r) { return !(r >= 0); }),
                   residuals.end());
   if (residuals.empty()) return 0;
   std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
-  return residuals[residuals.size() / 2] * std::sqrt(double(k) / double(k - 6));
+  return residuals[residuals.size() / 2];
 }
 
 // Orients the normals of `curvatures`: along `reference` normals when given
@@ -268,12 +326,13 @@ inline std::size_t adapted_neighbors(const Fit_settings& settings, double noise,
 // the average spacing, the noise and the number of neighbours of the fits.
 template <class ConcurrencyTag, class GeomTraits>
 bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, const Fit_settings& settings,
-                   Progress& progress, Curvature_estimate<GeomTraits>& out)
+                   const Same_side_rows<GeomTraits>& same_side, Progress& progress,
+                   Curvature_estimate<GeomTraits>& out)
 {
   const std::size_t first_k = settings.adaptive ? Fit_settings::default_neighbors : settings.number_of_neighbors;
   if (!out.graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress)) return false;
   out.average_spacing = CGAL::to_double(out.graph.template average_spacing<ConcurrencyTag>(points));
-  out.noise = estimate_noise<ConcurrencyTag>(points, out.graph, std::min(first_k, out.graph.k()));
+  out.noise = estimate_noise<ConcurrencyTag>(points, out.graph, std::min(first_k, out.graph.k()), same_side);
   out.number_of_neighbors = std::min(adapted_neighbors(settings, out.noise, out.average_spacing), points.size());
   return true;
 }
@@ -298,11 +357,13 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
   // The curvature array (96 bytes a point, constructed by one thread) is
   // made while the neighbour graph is built.
   bool measured = false;
-  run_together<ConcurrencyTag>([&] { measured = measure_scale<ConcurrencyTag>(points, settings, progress, out); },
+  const Same_side_rows<GeomTraits> same_side(reference);
+  run_together<ConcurrencyTag>([&] { measured = measure_scale<ConcurrencyTag>(points, settings, same_side, progress, out); },
                                [&] { out.curvatures.resize(n); });
   if (!measured) return false;
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
-  if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, progress, out.curvatures))
+  if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, same_side, progress,
+                                out.curvatures))
     return false;
   orient_curvatures<ConcurrencyTag>(points, out.graph, reference, out.curvatures);
   return progress.report(end);
@@ -318,7 +379,8 @@ double standalone_neighbor_radius(const std::vector<typename GeomTraits::Point_3
   const auto input = read_input_points<GeomTraits>(points, CGAL::Identity_property_map<typename GeomTraits::Point_3>());
   Curvature_estimate<GeomTraits> scale;
   Progress silent;
-  measure_scale<CGAL::Sequential_tag>(input.unique_points, Fit_settings::from(np), silent, scale);
+  const Same_side_rows<GeomTraits> no_normals(nullptr);
+  measure_scale<CGAL::Sequential_tag>(input.unique_points, Fit_settings::from(np), no_normals, silent, scale);
   return pipeline_neighbor_radius(np, scale);
 }
 
@@ -385,8 +447,10 @@ bool range_has_normals(const CGAL::Point_set_3<P, V>& ps) { return ps.has_normal
     \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
     \cgalParamNBegin{normal_map}
       \cgalParamDescription{normals that fix the orientation; their length does not matter.
-        Without them the normals of the fit are oriented along a minimum spanning tree
-        of the neighbour graph, the highest point's normal pointing to +z.}
+        They also keep each fit on its side of a thin wall: neighbours whose normal points
+        more than 120 degrees away from the point's are left out of its fit (and of the
+        noise estimate).  Without them the normals of the fit are oriented along a minimum
+        spanning tree of the neighbour graph, the highest point's normal pointing to +z.}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
     \cgalParamNBegin{number_of_neighbors}

@@ -142,9 +142,11 @@ std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& p
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
     \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals fixing the orientation (ridge = convex for them).  Without
-        them, the fitted normals are oriented along a minimum spanning tree, the highest
-        point's normal towards +z (outward on closed surfaces).}
+      \cgalParamDescription{normals fixing the orientation (ridge = convex for them), and
+        keeping each fit on its side of a thin wall (neighbours whose normal points more than
+        120 degrees away are left out).  Without them, the fitted normals are oriented along
+        a minimum spanning tree, the highest point's normal towards +z (outward on closed
+        surfaces).}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
     \cgalParamNBegin{number_of_neighbors} \cgalParamDescription{k of the jet fit} \cgalParamDefault{24} \cgalParamNEnd
