@@ -358,8 +358,9 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
   // made while the neighbour graph is built.
   bool measured = false;
   const Same_side_rows<GeomTraits> same_side(reference);
-  run_together<ConcurrencyTag>([&] { measured = measure_scale<ConcurrencyTag>(points, settings, same_side, progress, out); },
-                               [&] { out.curvatures.resize(n); });
+  run_together<ConcurrencyTag>(
+    [&] { measured = measure_scale<ConcurrencyTag>(points, settings, same_side, progress, out); },
+    [&] { out.curvatures.resize(n); });
   if (!measured) return false;
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
   if (!fit_jets<ConcurrencyTag>(points, out.graph, out.number_of_neighbors, settings, same_side, progress,
