@@ -322,6 +322,27 @@ TEST(DetectFeatureCurvesFeatureless, LargeSphereHasNoCurves)
   EXPECT_EQ(net.statistics.candidates, 0u);
 }
 
+// The default thresholds, as documented: +-0.5 / omega while k stays 24 (a
+// clean sphere), +-0.5 (k / 24)^(1/4) / omega once the noise raises k (the
+// same sphere with noise of 0.5% of its radius), omega then growing as
+// sqrt(k / 24).
+TEST(DetectFeatureCurvesFeatureless, DefaultThresholdsFollowTheNumberOfNeighbors)
+{
+  for (double noise : {0.0, 0.005}) {
+    const std::vector<Point_3> points = sample_sphere(20000, 1.0, noise, 42);
+    Network net;
+    ASSERT_NO_THROW(net = FC::detect_feature_curves(points));
+    const auto& s = net.statistics;
+    const double ratio = double(s.number_of_neighbors) / 24.0;
+    if (noise == 0) EXPECT_EQ(s.number_of_neighbors, 24u);
+    else EXPECT_GT(s.number_of_neighbors, 24u) << "the noise should raise k";
+    const double expected = 0.5 * std::pow(ratio, 0.25) / s.neighbor_radius;
+    EXPECT_NEAR(s.ridge_threshold, expected, 1e-12 * expected) << "noise " << noise;
+    EXPECT_NEAR(s.valley_threshold, -expected, 1e-12 * expected) << "noise " << noise;
+    EXPECT_NEAR(s.neighbor_radius, 2.5 * s.average_spacing * std::sqrt(ratio), 1e-12 * s.neighbor_radius);
+  }
+}
+
 TEST(DetectFeatureCurvesFeatureless, CollinearPointsHaveNoCurves)
 {
   std::vector<Point_3> points;

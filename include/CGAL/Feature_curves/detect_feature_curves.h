@@ -17,7 +17,9 @@
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/Feature_curves/select_feature_candidates.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -40,11 +42,16 @@ private:
   std::chrono::steady_clock::time_point m_start;
 };
 
+// The defaults are multiples of 1 / omega_t, omega_t = omega (24 / k)^(1/4)
+// when the fits have k > 24 neighbours (see Default_parameters).
 template <class NP>
-void curvature_thresholds(const NP& np, double omega, double& ridge, double& valley)
+void curvature_thresholds(const NP& np, double omega, std::size_t number_of_neighbors, double& ridge,
+                          double& valley)
 {
-  ridge = parameter_value(np, internal_np::ridge_threshold, Default_parameters::ridge_threshold_factor / omega);
-  valley = parameter_value(np, internal_np::valley_threshold, Default_parameters::valley_threshold_factor / omega);
+  const double ratio = std::max(1.0, double(number_of_neighbors) / double(Fit_settings::default_neighbors));
+  const double omega_t = omega * std::pow(ratio, Default_parameters::threshold_growth_exponent - 0.5);
+  ridge = parameter_value(np, internal_np::ridge_threshold, Default_parameters::ridge_threshold_factor / omega_t);
+  valley = parameter_value(np, internal_np::valley_threshold, Default_parameters::valley_threshold_factor / omega_t);
   if (!(ridge > 0)) throw Invalid_input_error("ridge_threshold must be positive (+infinity: no ridges)");
   if (!(valley < 0)) throw Invalid_input_error("valley_threshold must be negative (-infinity: no valleys)");
 }
@@ -128,8 +135,9 @@ std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& p
   4. gaps bridged, corners and T-junctions joined (`chain_feature_curves()`).
 
   Every length defaults to a multiple of omega = `neighbor_radius_factor` times
-  the average spacing, and the curvature thresholds to multiples of 1 / omega,
-  so that the defaults follow the scale of the data.
+  the average spacing, and the curvature thresholds to multiples of 1 / omega
+  (on noisy clouds, where k and omega grow, the thresholds fall as
+  (k / 24)^(-1/4) only), so that the defaults follow the scale of the data.
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
   `CGAL::Parallel_if_available_tag`; both give the same curves.
@@ -154,8 +162,8 @@ std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& p
     \cgalParamNBegin{degree_monge} \cgalParamDefault{2} \cgalParamNEnd
     \cgalParamNBegin{neighbor_radius} \cgalParamDescription{omega} \cgalParamDefault{kappa times the average spacing} \cgalParamNEnd
     \cgalParamNBegin{neighbor_radius_factor} \cgalParamDescription{kappa} \cgalParamDefault{2.5} \cgalParamNEnd
-    \cgalParamNBegin{ridge_threshold} \cgalParamDescription{upper_bound, > 0} \cgalParamDefault{0.5 / omega} \cgalParamNEnd
-    \cgalParamNBegin{valley_threshold} \cgalParamDescription{lower_bound, < 0} \cgalParamDefault{-0.5 / omega} \cgalParamNEnd
+    \cgalParamNBegin{ridge_threshold} \cgalParamDescription{upper_bound, > 0} \cgalParamDefault{0.5 / omega, times (k / 24)^(1/4) when k > 24} \cgalParamNEnd
+    \cgalParamNBegin{valley_threshold} \cgalParamDescription{lower_bound, < 0} \cgalParamDefault{-0.5 / omega, times (k / 24)^(1/4) when k > 24} \cgalParamNEnd
     \cgalParamNBegin{neighborhood_policy} \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`} \cgalParamNEnd
     \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min} \cgalParamDefault{0.75} \cgalParamNEnd
     \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{3 omega} \cgalParamNEnd
@@ -230,7 +238,8 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
     stats.number_of_neighbors = estimate.number_of_neighbors;
     const double omega = internal::pipeline_neighbor_radius(np, estimate);
     stats.neighbor_radius = omega;
-    internal::curvature_thresholds(np, omega, stats.ridge_threshold, stats.valley_threshold);
+    internal::curvature_thresholds(np, omega, estimate.number_of_neighbors, stats.ridge_threshold,
+                                   stats.valley_threshold);
     correlation = internal::Correlation_settings::from(np, omega);
     chaining = internal::Chaining_settings::from(np, omega);
     curvatures = std::move(estimate.curvatures);
