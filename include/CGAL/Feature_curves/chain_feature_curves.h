@@ -94,19 +94,26 @@ public:
   // to its closing point: a curve that ends there branches off the loop.
   static std::vector<Point_3> junctions(const std::vector<Polyline>& polylines)
   {
+    std::vector<Point_3> result;
+    for (const auto& entry : count_ends(polylines))
+      if (entry.second >= 3) result.emplace_back(entry.first[0], entry.first[1], entry.first[2]);
+    return result;
+  }
+
+private:
+  // The number of curve ends at each point, a closed curve bringing two to
+  // its closing point.
+  static std::map<std::array<double, 3>, std::size_t> count_ends(const std::vector<Polyline>& polylines)
+  {
     std::map<std::array<double, 3>, std::size_t> count;
     for (const Polyline& p : polylines) {
       if (p.size() < 2) continue;
       ++count[key(p.front())];
       ++count[key(p.back())];
     }
-    std::vector<Point_3> result;
-    for (const auto& entry : count)
-      if (entry.second >= 3) result.emplace_back(entry.first[0], entry.first[1], entry.first[2]);
-    return result;
+    return count;
   }
 
-private:
   struct End
   {
     std::size_t curve;
@@ -382,24 +389,12 @@ private:
     Point_3 point, tip;
   };
 
-  // The number of curve ends at each point, a closed curve bringing two to
-  // its closing point (as in `junctions`).
-  std::map<std::array<double, 3>, std::size_t> count_ends() const
-  {
-    std::map<std::array<double, 3>, std::size_t> count;
-    for (const Polyline& p : m_polylines) {
-      ++count[key(p.front())];
-      ++count[key(p.back())];
-    }
-    return count;
-  }
-
   // Step 2.  Returns the number of T-junctions made.
   std::size_t join_t_junctions()
   {
     // Ends that step 1 left alone: not shared with any other end, nor lying
     // at the closing point of a loop.
-    const std::map<std::array<double, 3>, std::size_t> end_count = count_ends();
+    const std::map<std::array<double, 3>, std::size_t> end_count = count_ends(m_polylines);
 
     std::vector<Point_3> vertices;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> owner; // (curve, vertex)
@@ -474,7 +469,7 @@ private:
       };
       if (nearest_inside(junction, 0.5 * m_settings.maximum_gap, accept, found)) splits.push_back(found);
     }
-    return apply_splits(splits);
+    return apply_splits(splits, end_count);
   }
 
   // For a T onto the curve's own body: the target vertex must be far from the
@@ -492,7 +487,9 @@ private:
 
   // Cuts the target curves and moves the ends at each split's tip onto its
   // point.  Returns the number of T-junctions made.
-  std::size_t apply_splits(std::vector<Split>& splits)
+  // `end_count`: count_ends() of the curves before the cuts.
+  std::size_t apply_splits(std::vector<Split>& splits,
+                           const std::map<std::array<double, 3>, std::size_t>& end_count)
   {
     // Targets on one curve closer than this share a single junction (several
     // ends meeting it at about the same place).  A lone target stays at the
@@ -518,7 +515,6 @@ private:
       if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= merge_distance)
         sorted[i].point = sorted[i - 1].point;
 
-    const std::map<std::array<double, 3>, std::size_t> end_count = count_ends();
     std::size_t first = 0;
     while (first < sorted.size()) {
       std::size_t last = first;

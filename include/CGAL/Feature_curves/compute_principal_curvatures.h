@@ -337,13 +337,15 @@ bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, cons
   return true;
 }
 
+// k of the fits against the default: what omega (and the thresholds) grow by.
+inline double neighbors_ratio(std::size_t k) { return double(k) / double(Fit_settings::default_neighbors); }
+
 // omega from the named parameters and the scale measured by measure_scale():
 // the default grows with the number of neighbours of the fits.
 template <class GeomTraits, class NP>
 double pipeline_neighbor_radius(const NP& np, const Curvature_estimate<GeomTraits>& scale)
 {
-  return neighbor_radius(np, scale.average_spacing,
-                         double(scale.number_of_neighbors) / double(Fit_settings::default_neighbors));
+  return neighbor_radius(np, scale.average_spacing, neighbors_ratio(scale.number_of_neighbors));
 }
 
 template <class ConcurrencyTag, class GeomTraits>

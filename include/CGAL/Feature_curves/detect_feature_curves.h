@@ -48,7 +48,7 @@ template <class NP>
 void curvature_thresholds(const NP& np, double omega, std::size_t number_of_neighbors, double& ridge,
                           double& valley)
 {
-  const double ratio = std::max(1.0, double(number_of_neighbors) / double(Fit_settings::default_neighbors));
+  const double ratio = std::max(1.0, neighbors_ratio(number_of_neighbors));
   const double omega_t = omega * std::pow(ratio, Default_parameters::threshold_growth_exponent - 0.5);
   ridge = parameter_value(np, internal_np::ridge_threshold, Default_parameters::ridge_threshold_factor / omega_t);
   valley = parameter_value(np, internal_np::valley_threshold, Default_parameters::valley_threshold_factor / omega_t);
