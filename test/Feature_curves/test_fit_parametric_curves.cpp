@@ -331,6 +331,60 @@ TEST(FitParametricCurvesTypes, NoisyArcIsAnArc)
   EXPECT_LT(distance(seg.point(0.5), mid), 0.5 * s);
 }
 
+// A gentle arc sampled as sparsely as a noisy cloud's curves are: 25
+// vertices 4 s apart (a chord of 96 s) that bow by 1.75 s, under a tolerance
+// of 2 s, with noise of 0.25 s per coordinate.  A line fits it within the
+// tolerance, and its root mean square distance (about 0.3 sagittas and the
+// noise) is under the level of the noise (2 sqrt(2) sigma = 0.71 s); the arc
+// takes away far more of it than chance would, and it bows by more than half
+// the tolerance: the segment is an arc of that sagitta (within 0.35 s), whose
+// samples are within 0.6 s of the true arc, nearer than any line can be (a
+// bow of 1.75 s is 0.875 s from the nearest line).  The same vertices with no
+// bow stay a line.
+TEST(FitParametricCurvesTypes, GentleArcBeyondTheJitterIsAnArc)
+{
+  const Frame f = tilted_frame();
+  const Point_3 middle(0.2, -0.1, 0.3);
+  const double chord = 96 * s;
+  auto bowed = [&](double sagitta) {
+    Polyline p;
+    for (int i = -12; i <= 12; ++i) {
+      const double x = chord * i / 24.0;
+      double y = 0;
+      if (sagitta > 0) { // the circle through the ends and the top of the bow
+        const double r = chord * chord / (8 * sagitta) + 0.5 * sagitta;
+        y = std::sqrt(r * r - x * x) - (r - sagitta);
+      }
+      p.push_back(middle + x * f.e1 + y * f.e2);
+    }
+    return noisy(p, 11, 0.25 * s);
+  };
+  const Parametric_network arc = fit({bowed(1.75 * s)});
+  ASSERT_EQ(arc.size(), 1u);
+  const Parametric_segment& a = arc.segments[0];
+  print_segment("gentle arc", a);
+  ASSERT_EQ(a.type, Curve_type::CIRCULAR_ARC);
+  const double sagitta = CGAL::to_double(a.radius) * (1 - std::cos(0.5 * CGAL::to_double(a.angle)));
+  const double r = chord * chord / (8 * 1.75 * s) + 0.5 * 1.75 * s;
+  const Point_3 center = middle + (1.75 * s - r) * f.e2;
+  auto to_true_arc = [&](const Point_3& p) { // the circle, in and across its plane
+    const Vector_3 d = p - center;
+    const double across = CGAL::to_double(d * f.n);
+    const double in_plane = std::sqrt(std::max(0.0, CGAL::to_double(d * d) - across * across));
+    return std::hypot(in_plane - r, across);
+  };
+  const double worst = max_distance_of_samples(a, to_true_arc);
+  std::cout << "[ measured ] gentle arc: sagitta " << sagitta / s << " s (truth 1.75 s), samples within "
+            << worst / s << " s of the true arc\n";
+  EXPECT_NEAR(sagitta, 1.75 * s, 0.35 * s);
+  EXPECT_LT(worst, 0.6 * s);
+
+  const Parametric_network line = fit({bowed(0)});
+  ASSERT_EQ(line.size(), 1u);
+  print_segment("straight", line.segments[0]);
+  EXPECT_EQ(line.segments[0].type, Curve_type::LINE);
+}
+
 // A noisy helix of 1.25 turns (radius 0.5 = 10 s, rising 1.18): neither a
 // line nor planar, so a clamped cubic B-spline through the end vertices (within
 // 0.5 s of the helix' ends), whose samples are within the tolerance of the true

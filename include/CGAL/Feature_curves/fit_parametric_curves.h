@@ -303,11 +303,15 @@ struct Parametric_curve_network
      up to `maximum_control_points` control points (nor half the number of
      vertices) fits, the closest of them is kept, and its `fitting_error`
      exceeds the tolerance.  A line within the tolerance still gives way to
-     an arc when the line's root mean square distance exceeds the level of
-     the noise and the arc's does not (and is under 0.7 times the line's):
-     the level is twice the root mean square distance that the jitter of the
-     vertices alone gives, estimated from the median distance of a vertex to
-     the chord of its two neighbours, and at least an eighth of the tolerance.
+     an arc whose root mean square distance is within the level of the noise
+     and under 0.7 times the line's, when the line's exceeds that level, or
+     when the arc bows away from its chord by half the tolerance at least and an
+     F-test at 1% finds it significant (the line's sum of squared distances
+     against the arc's, with 2 and 2 n - 6 degrees of freedom for n
+     vertices): the level is twice the root mean square distance that the
+     jitter of the vertices alone gives, estimated from the median distance
+     of a vertex to the chord of its two neighbours, and at least an eighth
+     of the tolerance.
      Then a piece that only a spline fits is split where its curvature changes,
      as where a straight crease runs tangentially into a fillet: into two to
      four parts, lines and arcs in turn, each fitting its type within the

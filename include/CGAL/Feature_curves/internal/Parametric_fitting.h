@@ -820,15 +820,43 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
   }
 }
 
-// A line that fits within the tolerance still loses to an arc when its
-// residuals are beyond the level of the noise (`Fitting_settings::noise`) and
-// the arc's are within it and clearly smaller: a gentle arc whose sagitta is
-// below the tolerance but well above the jitter of the vertices.
+// A line that fits within the tolerance still loses to an arc when the arc's
+// residuals are within the level of the noise (`Fitting_settings::noise`) and
+// clearly smaller, and either the line's are beyond that level, or the arc
+// bows away from its chord by half the tolerance at least and takes away more
+// of the line's residuals than chance would (`arc_is_significant`): a gentle arc
+// whose sagitta is below the tolerance but well above the jitter of the
+// vertices.  The level alone misses long gentle arcs: it is twice the jitter
+// and more (the curvature between sparse vertices adds to it), and a line
+// leaves a root mean square of only about 0.3 sagittas on an arc.
 constexpr double arc_over_line_ratio = 0.7;
+constexpr double arc_significance = 0.01;
+constexpr double least_sagitta = 0.5; // in tolerances
+
+// An F-test of the arc against the line on the same vertices: the distances
+// have two components across the curve, a line has 4 parameters and a
+// circle 6 (center, normal, radius), so with n vertices F = ((RSS_line -
+// RSS_arc) / 2) / (RSS_arc / m), m = 2 n - 6, follows F(2, m) when the
+// vertices lie on a line, whose upper tail is exactly (1 + 2 f / m)^(-m / 2).
+inline bool arc_is_significant(const Fitted_segment& line, const Fitted_segment& arc)
+{
+  const double n = double(std::min(count(line.inlier), count(arc.inlier)));
+  const double m = 2 * n - 6;
+  if (!(m >= 1)) return false;
+  const double rss_line = line.rms * line.rms * n, rss_arc = arc.rms * arc.rms * n;
+  if (!(rss_arc > 0)) return rss_line > 0;
+  const double f = 0.5 * (rss_line - rss_arc) / (rss_arc / m);
+  const double critical = 0.5 * m * (std::pow(arc_significance, -2.0 / m) - 1);
+  return f > critical;
+}
 
 inline bool arc_beats_line(const Fitted_segment& line, const Fitted_segment& arc, const Fitting_settings& s)
 {
-  return line.rms > s.noise && arc.rms <= s.noise && arc.rms < arc_over_line_ratio * line.rms;
+  if (!(arc.rms <= s.noise && arc.rms < arc_over_line_ratio * line.rms)) return false;
+  if (line.rms > s.noise) return true;
+  const Primitive& a = arc.primitive;
+  const double sagitta = a.radius * (1 - std::cos(0.5 * std::min(a.angle, pi)));
+  return sagitta >= least_sagitta * s.tolerance && arc_is_significant(line, arc);
 }
 
 inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
@@ -839,7 +867,6 @@ inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
   out.target_junction = piece.target_junction;
   out.points = piece.points;
   if (fit_line_piece(piece, s, out)) {
-    if (!(out.rms > s.noise)) return out;
     Fitted_segment arc = out;
     if (fit_arc_piece(piece, false, s, arc) && arc_beats_line(out, arc, s)) return arc;
     return out;
