@@ -457,9 +457,12 @@ void check_output(const Run_output& out, double s, const std::string& where, War
                  " polyline end(s) lie on the inside of another polyline without splitting it (counted as junctions)");
 }
 
+// `region`: where samples are scored; `fragment_region`: where they count
+// for fragmentation (samples near an ignored crease too: a polyline that runs
+// mostly along one is no piece of the truth).
 Row score_run(const Run_output& out, const Sample_set& truth_samples, const std::vector<Point_3>& truth_junctions,
-              bool truth_has_curves, double s, const Scoring_region& region, const std::string& where,
-              Warnings& warnings)
+              bool truth_has_curves, double s, const Scoring_region& region, const Scoring_region& fragment_region,
+              const std::string& where, Warnings& warnings)
 {
   Row row;
   row.seconds = out.seconds;
@@ -474,7 +477,7 @@ Row score_run(const Run_output& out, const Sample_set& truth_samples, const std:
     const std::vector<Point_3> junctions = find_junctions(out.polylines, end_coincidence * s);
     check_output(out, s, where, warnings);
     row.junctions = score_junctions(junctions, truth_junctions, junction_tolerance * s, region);
-    row.fragmentation = score_fragmentation(detected, truth_samples, s, fragment_tolerance, region);
+    row.fragmentation = score_fragmentation(detected, truth_samples, s, fragment_tolerance, fragment_region);
   } else if (out.curves) {
     check_output(out, s, where, warnings);
   }
@@ -482,15 +485,16 @@ Row score_run(const Run_output& out, const Sample_set& truth_samples, const std:
 }
 
 // Where samples are counted: away from the border of an open patch, and
-// not nearer to an ignored crease than to the truth (within the largest
-// tolerance of it).
-Scoring_region region_of(const Shape& shape, const std::shared_ptr<const Sample_set>& truth, double s)
+// (`with_ignored`) not nearer to an ignored crease than to the truth (within
+// the largest tolerance of it).
+Scoring_region region_of(const Shape& shape, const std::shared_ptr<const Sample_set>& truth, double s,
+                         bool with_ignored = true)
 {
   const auto border = shape.distance_to_border;
   const double margin = border_margin * s;
   std::shared_ptr<const Sample_set> ignored;
   std::shared_ptr<const Nearest_sample> to_ignored, to_truth;
-  if (!shape.ignored.empty()) {
+  if (with_ignored && !shape.ignored.empty()) {
     ignored = std::make_shared<const Sample_set>(sample_polylines(shape.ignored, {}, s / 4));
     to_ignored = std::make_shared<const Nearest_sample>(*ignored);
     to_truth = std::make_shared<const Nearest_sample>(*truth);
@@ -837,6 +841,7 @@ struct Prepared_shape
   double s;
   std::shared_ptr<const Sample_set> truth;
   Scoring_region region;
+  Scoring_region fragment_region;      // the border alone
   double unit_scale;                   // into the unit box (Chamfer, Hausdorff)
   std::vector<Primitive_piece> pieces; // the lines and arcs of the truth
 };
@@ -853,6 +858,7 @@ bool prepare(const Shape_spec& spec, const Options& o, Prepared_shape& p, std::o
   p.s = clean_spacing(p.clean.points);
   p.truth = std::make_shared<const Sample_set>(sample_polylines(p.clean.truth.curves, p.clean.truth.types, p.s / 4));
   p.region = region_of(p.clean, p.truth, p.s);
+  p.fragment_region = region_of(p.clean, p.truth, p.s, false);
   p.unit_scale = unit_box_scale(p.clean.points);
   const double tolerance = type_tolerance_factor * bounding_box_diagonal(p.clean.points);
   p.pieces.clear();
@@ -1002,7 +1008,7 @@ int main(int argc, char** argv)
         const Method& m = run.first;
         const Run_output& out = run.second;
         const std::string where = spec.name + " " + noise_label(noise) + " " + m.label;
-        Row row = score_run(out, *p.truth, p.clean.truth.junctions, true, p.s, p.region, where, warnings);
+        Row row = score_run(out, *p.truth, p.clean.truth.junctions, true, p.s, p.region, p.fragment_region, where, warnings);
         if (m.key == "ellipsoid" || m.key == "parametric") {
           count_numbers(row, out);
           score_against_truth(row, out, p);
@@ -1058,7 +1064,7 @@ int main(int argc, char** argv)
             const Method& m = run.first;
             const Run_output& out = run.second;
             const std::string where = "ABC " + set + "/" + file.stem().string() + " " + m.label;
-            Row row = score_run(out, truth, {}, false, s, Scoring_region(), where, warnings);
+            Row row = score_run(out, truth, {}, false, s, Scoring_region(), Scoring_region(), where, warnings);
             if (m.key == "ellipsoid" || m.key == "parametric") count_numbers(row, out);
             row.set = "abc_" + set;
             row.model = file.stem().string();
@@ -1085,7 +1091,9 @@ int main(int argc, char** argv)
         "exp(distance to the nearest detection in s) (the thesis' eq. 4.1-4.3).  Junctions: P/R (matched/"
         "detected/true), one-to-one within "
      << junction_tolerance
-     << " s.  Fragments/curve: detected polylines per found true curve; curves found: share of the true curves "
+     << " s.  Fragments/curve: detected polylines per found true curve (a polyline belongs to the true curve "
+        "nearest to most of its samples within 4 s, and to none when fewer than half of its samples, those near "
+        "an ignored crease included, are within 4 s of the truth); curves found: share of the true curves "
         "to which a polyline is assigned.  Mean dist: from detected samples to the truth, in s.  Type ok: share of "
         "detected samples within 2 s of the truth with the type (ridge/valley) of the nearest true curve.  Time: "
         "wall time of the method alone (parametric: the detection plus the fit).\n\n"

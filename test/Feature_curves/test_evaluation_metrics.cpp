@@ -467,6 +467,26 @@ TEST(EvaluationFragmentation, MissingCurvesAndSpuriousPolylines)
   EXPECT_EQ(f.unassigned_polylines, 1u); // 20 s from both truths
 }
 
+// A spur from the end of a true curve: 10 s along it, then 30 s straight
+// away from it.  Fewer than half of its samples are within 4 s of the truth:
+// spurious, no second piece of the curve.  Turned the other way (30 s on it,
+// 10 s away) it is a piece.
+TEST(EvaluationFragmentation, SpurMostlyAwayFromTheTruthIsSpurious)
+{
+  const Sample_set truth = samples({line(0, 100 * s)});
+  const Polyline on_it = line(0, 100 * s);
+  const Polyline spur{Point_3(90 * s, 0, 0), Point_3(100 * s, 0, 0), Point_3(100 * s, 30 * s, 0)};
+  const Fragmentation_scores f = score_fragmentation(samples({on_it, spur}), truth, s);
+  EXPECT_EQ(f.found_curves, 1u);
+  EXPECT_EQ(f.assigned_polylines, 1u);
+  EXPECT_EQ(f.unassigned_polylines, 1u);
+  EXPECT_DOUBLE_EQ(f.fragments_per_curve(), 1.0);
+  const Polyline piece{Point_3(70 * s, 0, 0), Point_3(100 * s, 0, 0), Point_3(100 * s, 10 * s, 0)};
+  const Fragmentation_scores g = score_fragmentation(samples({on_it, piece}), truth, s);
+  EXPECT_EQ(g.unassigned_polylines, 0u);
+  EXPECT_DOUBLE_EQ(g.fragments_per_curve(), 2.0);
+}
+
 TEST(EvaluationFragmentation, PolylineGoesToTheCurveNearestToMostOfIt)
 {
   // An L: 30 s along the first truth, then 10 s along the second.

@@ -408,8 +408,11 @@ inline Junction_scores score_junctions(const std::vector<Point_3>& detected, con
   Each detected polyline votes with each of its counted samples within
   `max_distance` s of the truth for the true curve of the nearest true
   sample, and is assigned to the curve with most votes (ties: the lower
-  index); a polyline without votes is unassigned (spurious).  A true curve
-  (with at least one counted sample) is found if a polyline is assigned to it.
+  index).  A polyline with votes from fewer than half of its counted samples
+  is unassigned (spurious): it lies mostly away from the truth, as a spur that
+  leaves a true junction along a crease the truth ignores, and is no piece of
+  the curve it starts on.  A true curve (with at least one counted sample) is
+  found if a polyline is assigned to it.
 
   A polyline that runs along several true curves (a bar not split at a T, a
   chain turning a corner) is assigned to one of them only: the others then
@@ -442,17 +445,20 @@ inline Fragmentation_scores score_fragmentation(const Sample_set& detected, cons
   const Nearest_sample to_truth(truth);
   for (std::size_t c = 0; c < detected.number_of_curves(); ++c) {
     std::map<std::size_t, std::size_t> votes;
-    bool any = false;
+    std::size_t samples = 0, voting = 0;
     for (std::size_t i = detected.begin[c]; i < detected.begin[c + 1]; ++i) {
       if (!counted(detected.points[i])) continue;
-      any = true;
+      ++samples;
       const Nearest_sample::Result r = to_truth(detected.points[i]);
       if (r.index == Sample_set::no_curve || r.distance > max_distance * s) continue;
       const std::size_t curve = truth.curve[r.index];
-      if (curve != Sample_set::no_curve) ++votes[curve];
+      if (curve != Sample_set::no_curve) {
+        ++votes[curve];
+        ++voting;
+      }
     }
-    if (!any) continue;
-    if (votes.empty()) {
+    if (samples == 0) continue;
+    if (2 * voting < samples) {
       ++scores.unassigned_polylines;
       continue;
     }
