@@ -1008,7 +1008,8 @@ int main(int argc, char** argv)
         const Method& m = run.first;
         const Run_output& out = run.second;
         const std::string where = spec.name + " " + noise_label(noise) + " " + m.label;
-        Row row = score_run(out, *p.truth, p.clean.truth.junctions, true, p.s, p.region, p.fragment_region, where, warnings);
+        Row row = score_run(out, *p.truth, p.clean.truth.junctions, true, p.s, p.region, p.fragment_region, where,
+                            warnings);
         if (m.key == "ellipsoid" || m.key == "parametric") {
           count_numbers(row, out);
           score_against_truth(row, out, p);

@@ -305,10 +305,10 @@ struct Parametric_curve_network
      exceeds the tolerance.  A line within the tolerance still gives way to
      an arc whose root mean square distance is within the level of the noise
      and under 0.7 times the line's, when the line's exceeds that level, or
-     when the arc bows away from its chord by half the tolerance at least and an
-     F-test at 1% finds it significant (the line's sum of squared distances
-     against the arc's, with 2 and 2 n - 6 degrees of freedom for n
-     vertices): the level is twice the root mean square distance that the
+     when the arc bows away from its chord by half the tolerance at least
+     and an F-test at 1% finds it significant (the line's sum of squared
+     distances against the arc's, with 2 and 2 n - 6 degrees of freedom for
+     n vertices): the level is twice the root mean square distance that the
      jitter of the vertices alone gives, estimated from the median distance
      of a vertex to the chord of its two neighbours, and at least an eighth
      of the tolerance.

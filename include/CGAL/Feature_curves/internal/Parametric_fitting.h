@@ -823,10 +823,10 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
 // A line that fits within the tolerance still loses to an arc when the arc's
 // residuals are within the level of the noise (`Fitting_settings::noise`) and
 // clearly smaller, and either the line's are beyond that level, or the arc
-// bows away from its chord by half the tolerance at least and takes away more
-// of the line's residuals than chance would (`arc_is_significant`): a gentle arc
-// whose sagitta is below the tolerance but well above the jitter of the
-// vertices.  The level alone misses long gentle arcs: it is twice the jitter
+// bows away from its chord by half the tolerance at least and takes away
+// more of the line's residuals than chance would (`arc_is_significant`): a
+// gentle arc whose sagitta is below the tolerance but well above the jitter
+// of the vertices.  The level alone misses long gentle arcs: it is twice the jitter
 // and more (the curvature between sparse vertices adds to it), and a line
 // leaves a root mean square of only about 0.3 sagittas on an arc.
 constexpr double arc_over_line_ratio = 0.7;
