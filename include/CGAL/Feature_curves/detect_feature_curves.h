@@ -42,16 +42,18 @@ private:
   std::chrono::steady_clock::time_point m_start;
 };
 
-// The defaults are multiples of 1 / omega_t, omega_t = omega (24 / k)^(1/4)
-// when the fits have k > 24 neighbours (see Default_parameters).
+// The defaults are multiples of 1 / omega, times (k / 24)^(1/4) when the
+// fits have k > 24 neighbours (see Default_parameters).
 template <class NP>
 void curvature_thresholds(const NP& np, double omega, std::size_t number_of_neighbors, double& ridge,
                           double& valley)
 {
-  const double ratio = std::max(1.0, neighbors_ratio(number_of_neighbors));
-  const double omega_t = omega * std::pow(ratio, Default_parameters::threshold_growth_exponent - 0.5);
-  ridge = parameter_value(np, internal_np::ridge_threshold, Default_parameters::ridge_threshold_factor / omega_t);
-  valley = parameter_value(np, internal_np::valley_threshold, Default_parameters::valley_threshold_factor / omega_t);
+  const double growth =
+    std::pow(std::max(1.0, neighbors_ratio(number_of_neighbors)), Default_parameters::threshold_growth_exponent);
+  ridge =
+    parameter_value(np, internal_np::ridge_threshold, Default_parameters::ridge_threshold_factor * growth / omega);
+  valley =
+    parameter_value(np, internal_np::valley_threshold, Default_parameters::valley_threshold_factor * growth / omega);
   if (!(ridge > 0)) throw Invalid_input_error("ridge_threshold must be positive (+infinity: no ridges)");
   if (!(valley < 0)) throw Invalid_input_error("valley_threshold must be negative (-infinity: no valleys)");
 }

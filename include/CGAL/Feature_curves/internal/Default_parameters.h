@@ -19,11 +19,12 @@ struct Default_parameters
 {
   // omega = kappa * average spacing (the thesis' kappa).
   static constexpr double neighbor_radius_factor = 2.5;
-  // Curvature thresholds, as multiples of 1 / omega_t, where omega_t grows
-  // with the fits' k as its fourth root, omega as its square root: on noisy
-  // clouds the thresholds fall more slowly than the fitted crease curvature
-  // (tuned once on the whole accuracy suite: with omega_t = omega, T-sphere
-  // F1 at 0.6% noise 0.63, with it 0.88).
+  // Curvature thresholds, as multiples of 1 / omega, times (k / 24) to the
+  // power threshold_growth_exponent when the fits have k > 24 neighbours.
+  // omega grows as the square root of k / 24, so on noisy clouds the
+  // thresholds fall only as its fourth root, more slowly than the fitted
+  // crease curvature (tuned once on the whole accuracy suite: without the
+  // growth, T-sphere F1 at 0.6% noise 0.63, with it 0.88).
   static constexpr double ridge_threshold_factor = 0.5;
   static constexpr double valley_threshold_factor = -0.5;
   static constexpr double threshold_growth_exponent = 0.25;

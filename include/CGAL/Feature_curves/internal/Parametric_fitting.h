@@ -826,9 +826,9 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
 // bows away from its chord by half the tolerance at least and takes away
 // more of the line's residuals than chance would (`arc_is_significant`): a
 // gentle arc whose sagitta is below the tolerance but well above the jitter
-// of the vertices.  The level alone misses long gentle arcs: it is twice the jitter
-// and more (the curvature between sparse vertices adds to it), and a line
-// leaves a root mean square of only about 0.3 sagittas on an arc.
+// of the vertices.  The level alone misses long gentle arcs: it is twice the
+// jitter and more (the curvature between sparse vertices adds to it), and a
+// line leaves a root mean square of only about 0.3 sagittas on an arc.
 constexpr double arc_over_line_ratio = 0.7;
 constexpr double arc_significance = 0.01;
 constexpr double least_sagitta = 0.5; // in tolerances
