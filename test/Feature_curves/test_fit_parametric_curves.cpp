@@ -385,6 +385,48 @@ TEST(FitParametricCurvesTypes, GentleArcBeyondTheJitterIsAnArc)
   EXPECT_EQ(line.segments[0].type, Curve_type::LINE);
 }
 
+// An arc of radius 60 s over 80 s, its radius rippled by 1.4 s with a period
+// of 20 s, vertices 2 s apart with a jitter of 0.05 s: the best arc stays
+// within the tolerance (2 s) of the vertices, but leaves a root mean square of
+// about a / sqrt(2) = 1 s, far beyond the jitter, and is 1.4 s off the crests.
+// The test of lack of fit makes it a spline, within 0.8 s of the rippled
+// curve (it follows the vertices only to the floor of the test, 3/8 of the
+// tolerance); without the ripple the same vertices stay an arc.
+TEST(FitParametricCurvesTypes, RippledArcBeyondTheJitterIsASpline)
+{
+  const Frame f = tilted_frame();
+  const Point_3 center(0.1, 0.2, -0.3);
+  const double radius = 60 * s, length = 80 * s, period = 20 * s;
+  auto rippled = [&](double amplitude, double theta) {
+    const double r = radius + amplitude * std::sin(2 * pi * radius * theta / period);
+    return center + r * (std::cos(theta) * f.e1 + std::sin(theta) * f.e2);
+  };
+  auto vertices = [&](double amplitude) {
+    Polyline p;
+    for (int i = 0; i <= 40; ++i) p.push_back(rippled(amplitude, (length / radius) * i / 40.0));
+    return noisy(p, 23, 0.05 * s);
+  };
+  const Parametric_network wavy = fit({vertices(1.4 * s)});
+  ASSERT_EQ(wavy.size(), 1u);
+  const Parametric_segment& w = wavy.segments[0];
+  print_segment("rippled arc", w);
+  ASSERT_EQ(w.type, Curve_type::CUBIC_BSPLINE);
+  const double deviation = max_distance_of_samples(w, [&](const Point_3& p) {
+    double best = infinity;
+    for (int i = 0; i <= 20000; ++i)
+      best = std::min(best, distance(p, rippled(1.4 * s, (length / radius) * i / 20000.0)));
+    return best;
+  });
+  std::cout << "[ measured ] rippled arc: samples within " << deviation / s << " s of the rippled curve\n";
+  EXPECT_LT(deviation, 0.8 * s);
+  EXPECT_LE(w.fitting_error, wavy.tolerance);
+
+  const Parametric_network smooth = fit({vertices(0)});
+  ASSERT_EQ(smooth.size(), 1u);
+  print_segment("arc", smooth.segments[0]);
+  EXPECT_EQ(smooth.segments[0].type, Curve_type::CIRCULAR_ARC);
+}
+
 // A noisy helix of 1.25 turns (radius 0.5 = 10 s, rising 1.18): neither a
 // line nor planar, so a clamped cubic B-spline through the end vertices (within
 // 0.5 s of the helix' ends), whose samples are within the tolerance of the true

@@ -37,6 +37,9 @@ struct Fitting_settings
   // vertices explains (see noise_level); a simple type whose residuals exceed
   // it follows the shape of the curve no better than its jitter allows.
   double noise = std::numeric_limits<double>::infinity();
+  // The deviation per coordinate of that jitter (see vertex_jitter), for
+  // the test of lack of fit (see explained_by_jitter).
+  double jitter = 0;
 };
 
 // Outlier rejection (see robust_fit): a point is left out of the least
@@ -713,12 +716,37 @@ inline double two_sided_error(const Primitive& c, const std::vector<V3>& p, cons
   return error;
 }
 
+// A test of lack of fit: a model whose distances have a root mean square
+// above `lack_of_fit_floor` tolerances must also leave no more than the
+// jitter of the vertices explains, its sum of squared distances at most
+// sigma^2 times the upper 0.1% point of chi-square with 2 n - p degrees of
+// freedom (two components across the curve for each of n vertices, p the
+// parameters of the model; the quantile of Wilson and Hilferty).  A curve
+// that a simple type follows within the tolerance, but far beyond the
+// jitter, is of another type (fandisk's free-form creases as arcs at 0.3%
+// noise, 2.8 s off the truth where their vertices were within 1 s).  Below
+// the floor every fit within the tolerance passes: the vertices of a clean
+// polyline err together along it, so their second differences see less than
+// the models leave (the lines of the clean cube leave 2 to 2.5 times the
+// jitter's root mean square).
+constexpr double lack_of_fit_floor = 0.375;
+constexpr double lack_of_fit_z = 3.09; // the upper 0.1% point of the normal law
+
+inline bool explained_by_jitter(const Robust_fit& r, double parameters, const Fitting_settings& s)
+{
+  if (!(r.rms > lack_of_fit_floor * s.tolerance)) return true;
+  const double m = 2 * double(count(r.inlier)) - parameters;
+  if (!(m >= 1)) return true;
+  const double a = 2 / (9 * m), quantile = m * std::pow(1 - a + lack_of_fit_z * std::sqrt(a), 3);
+  return r.squares <= s.jitter * s.jitter * quantile;
+}
+
 inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted_segment& out)
 {
   const std::vector<V3>& p = piece.points;
   Line_model line;
   Robust_fit r = robust_fit(line, p, s.tolerance, false, piece.fixed_source, piece.fixed_target);
-  if (!r.accepted) return false;
+  if (!r.accepted || !explained_by_jitter(r, 4, s)) return false;
   Primitive c;
   c.kind = Kind::line;
   c.source = line.project(p.front());
@@ -741,7 +769,7 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
   const std::vector<V3>& p = piece.points;
   Circle_model circle;
   Robust_fit r = robust_fit(circle, p, s.tolerance, closed, piece.fixed_source, piece.fixed_target);
-  if (!r.accepted) return false;
+  if (!r.accepted || !explained_by_jitter(r, 6, s)) return false;
   double sweep = circle.sweep(p, r.inlier, closed);
   if (sweep < 0) {
     circle.normal = -circle.normal;
@@ -770,9 +798,12 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
   return true;
 }
 
+// A spline may get as many control points as the piece has vertices (at
+// most the maximum): fewer leave a short piece that bends at every vertex
+// beyond the tolerance, away from its vertices.
 inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s, Fitted_segment& out)
 {
-  const std::size_t cap = std::max<std::size_t>(4, std::min(s.maximum_control_points, p.size() / 2));
+  const std::size_t cap = std::max<std::size_t>(4, std::min(s.maximum_control_points, p.size()));
   bool have = false;
   for (std::size_t m = 4; m <= cap; m += std::max<std::size_t>(1, m / 5)) {
     Spline_model spline;
@@ -787,7 +818,8 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
       c.source = c.control.front();
       c.target = c.control.back();
       const double back = distance_to_polyline(c, p, s.spacing);
-      r.accepted = r.accepted && back <= s.tolerance;
+      // The end control points are the end vertices: 3 parameters per inner one.
+      r.accepted = r.accepted && back <= s.tolerance && explained_by_jitter(r, 3.0 * double(m - 2), s);
       r.error = std::max(r.error, back);
     }
     if (!have || r.accepted || r.error < out.error) {
@@ -875,19 +907,20 @@ inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
   return out;
 }
 
-// The level of noise of a polyline: with the jitter of the vertices
-// independent, Gaussian of deviation sigma per coordinate, the distance of a
-// vertex to the chord of its two neighbours is Rayleigh distributed (two
-// coordinates across the chord, each of variance 1.5 sigma^2), of median
-// 1.442 sigma, while the curvature adds only h^2 / (2 R) for edges h and a
-// radius R.  Sigma is the median of those distances over 1.442, and the
-// distances to the right model then have a root mean square of sqrt(2) sigma:
-// the level returned is `noise_factor` times that, and at least an eighth of
-// the tolerance (exact vertices have no jitter, but the curves that they
-// sample are not exactly of one type either).
+// The jitter of the vertices of a polyline and its level of noise: with the
+// jitter independent, Gaussian of deviation sigma per coordinate, the
+// distance of a vertex to the chord of its two neighbours is Rayleigh
+// distributed (two coordinates across the chord, each of variance 1.5
+// sigma^2), of median 1.442 sigma, while the curvature adds only h^2 / (2 R)
+// for edges h and a radius R.  Sigma (vertex_jitter) is the median of those
+// distances over 1.442, and the distances to the right model then have a root
+// mean square of sqrt(2) sigma: the level (noise_level) is `noise_factor`
+// times that, and at least an eighth of the tolerance (exact vertices have no
+// jitter, but the curves that they sample are not exactly of one type
+// either).
 constexpr double noise_factor = 2.0;
 
-inline double noise_level(const std::vector<V3>& p, bool cyclic, const Fitting_settings& s)
+inline double vertex_jitter(const std::vector<V3>& p, bool cyclic)
 {
   const std::size_t n = p.size();
   std::vector<double> d;
@@ -900,7 +933,11 @@ inline double noise_level(const std::vector<V3>& p, bool cyclic, const Fitting_s
     const V3 r = p[i] - a;
     d.push_back((r - r.dot(chord) / l2 * chord).norm());
   }
-  const double sigma = d.size() >= 3 ? median(d) / 1.442 : 0.0;
+  return d.size() >= 3 ? median(d) / 1.442 : 0.0;
+}
+
+inline double noise_level(double sigma, const Fitting_settings& s)
+{
   return std::max(noise_factor * std::sqrt(2.0) * sigma, 0.125 * s.tolerance);
 }
 
@@ -1580,7 +1617,8 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<V3>& p = polylines[k];
     Fitting_settings s = settings;
-    s.noise = noise_level(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p, closed(p), settings);
+    s.jitter = vertex_jitter(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p, closed(p));
+    s.noise = noise_level(s.jitter, settings);
     std::vector<char> smooth;
     if (!closed(p)) {
       // A polyline that is one line or one arc has no corner worth the name.
