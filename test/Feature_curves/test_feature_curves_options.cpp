@@ -367,15 +367,17 @@ TEST(FeatureCurvesOptions, DefaultsAgreeWithTheLibrary)
     return s.str();
   };
   EXPECT_EQ(find_parameter_option("--kappa")->default_text, text(D::neighbor_radius_factor));
-  EXPECT_EQ(find_parameter_option("--upper-bound")->default_text, text(D::ridge_threshold_factor) + " / omega");
-  EXPECT_EQ(find_parameter_option("--lower-bound")->default_text, text(D::valley_threshold_factor) + " / omega");
+  const std::string growth = " / omega, times (k / 24)^" + text(D::threshold_growth_exponent) + " for k > 24 neighbours";
+  EXPECT_EQ(find_parameter_option("--upper-bound")->default_text, text(D::ridge_threshold_factor) + growth);
+  EXPECT_EQ(find_parameter_option("--lower-bound")->default_text, text(D::valley_threshold_factor) + growth);
   EXPECT_EQ(find_parameter_option("--delta")->default_text, text(D::correlation_radius_factor) + " omega");
   EXPECT_EQ(find_parameter_option("--max-gap")->default_text, text(D::maximum_gap_factor) + " omega");
   EXPECT_EQ(find_parameter_option("--min-length")->default_text, text(D::minimum_curve_length_factor) + " omega");
   EXPECT_EQ(find_parameter_option("--sigma")->default_text, text(D::correlation_threshold));
   EXPECT_EQ(find_parameter_option("--ellipsoid-ratio")->default_text, text(D::ellipsoid_ratio));
   EXPECT_EQ(find_parameter_option("--xi")->default_text, text(D::gap_cone_angle_degrees));
-  EXPECT_EQ(find_parameter_option("--upper-bound")->default_text.find("0.5 / omega"), 0u) << "format";
+  EXPECT_EQ(find_parameter_option("--upper-bound")->default_text.find("0.5 / omega, times (k / 24)^0.25"), 0u)
+    << "format";
   EXPECT_EQ(find_parameter_option("--neighbors")->default_text, "24, more on noisy points");
 }
 

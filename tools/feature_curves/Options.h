@@ -278,7 +278,14 @@ inline std::string number_text(double x)
 }
 
 inline std::string times_omega(double factor) { return number_text(factor) + " omega"; }
-inline std::string over_omega(double factor) { return number_text(factor) + " / omega"; }
+// The default curvature thresholds, as detect_feature_curves() sets them.
+inline std::string over_omega(double factor)
+{
+  const double exponent = CGAL::Feature_curves::internal::Default_parameters::threshold_growth_exponent;
+  const std::string k = std::to_string(Fit_defaults::number_of_neighbors);
+  return number_text(factor) + " / omega, times (k / " + k + ")^" + number_text(exponent) + " for k > " + k +
+         " neighbours";
+}
 
 inline std::string_view trim(std::string_view s)
 {
