@@ -427,6 +427,34 @@ TEST(FitParametricCurvesTypes, RippledArcBeyondTheJitterIsASpline)
   EXPECT_EQ(smooth.segments[0].type, Curve_type::CIRCULAR_ARC);
 }
 
+// The jitter that the test of lack of fit compares with: on 40 vertices 10 s
+// apart on a circle of radius 50 s, the distance of a vertex to the chord of
+// its neighbours is mostly the sagitta, 1 s, whereas the distance to the
+// parabola through two neighbours on either side leaves about h^4 / (6 R^3)
+// = 0.013 s (the quartic term of the circle); with a jitter of 0.3 s per
+// coordinate that estimate finds it within a third.
+TEST(FitParametricCurvesTypes, JitterEstimateIsFreeOfTheCurvature)
+{
+  namespace P = CGAL::Feature_curves::internal::parametric;
+  const double radius = 50 * s;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 0.3 * s);
+  std::vector<P::V3> exact, jittered;
+  for (int i = 0; i < 40; ++i) {
+    const P::V3 v(radius * std::cos(0.2 * i), radius * std::sin(0.2 * i), 0.0);
+    const double dx = g(rng), dy = g(rng), dz = g(rng);
+    exact.push_back(v);
+    jittered.push_back(v + P::V3(dx, dy, dz));
+  }
+  const double on_circle = P::curvature_free_jitter(exact, false), chord = P::vertex_jitter(exact, false);
+  const double found = P::curvature_free_jitter(jittered, false);
+  std::cout << "[ measured ] jitter of exact vertices on the circle: " << on_circle / s << " s (chord estimate "
+            << chord / s << " s); of vertices jittered by 0.3 s: " << found / s << " s\n";
+  EXPECT_LT(on_circle, 0.1 * s);
+  EXPECT_GT(chord, 0.6 * s);
+  EXPECT_NEAR(found, 0.3 * s, 0.1 * s);
+}
+
 // A noisy helix of 1.25 turns (radius 0.5 = 10 s, rising 1.18): neither a
 // line nor planar, so a clamped cubic B-spline through the end vertices (within
 // 0.5 s of the helix' ends), whose samples are within the tolerance of the true

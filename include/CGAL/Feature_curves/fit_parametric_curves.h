@@ -308,8 +308,10 @@ struct Parametric_curve_network
      at most sigma^2 times the upper 0.1% point of chi-square with 2 n - p
      degrees of freedom, for n vertices and p = 4 for a line, 6 for an arc
      and 3 per inner control point of a spline, sigma the jitter estimated
-     as below; a free-form crease that an arc follows within the tolerance
-     but far beyond its jitter is a spline.  A line within the tolerance
+     from the median distance of a vertex to the parabola through its two
+     neighbours on either side (free of the curvature, unlike the estimate
+     below, which sparse vertices inflate); a free-form crease that an arc
+     follows within the tolerance but far beyond its jitter is a spline.  A line within the tolerance
      still gives way to an arc whose root mean square distance is within the
      level of the noise and under 0.7 times the line's, when the line's
      exceeds that level, or

@@ -37,8 +37,8 @@ struct Fitting_settings
   // vertices explains (see noise_level); a simple type whose residuals exceed
   // it follows the shape of the curve no better than its jitter allows.
   double noise = std::numeric_limits<double>::infinity();
-  // The deviation per coordinate of that jitter (see vertex_jitter), for
-  // the test of lack of fit (see explained_by_jitter).
+  // The deviation per coordinate of that jitter, free of the curvature (see
+  // curvature_free_jitter), for the test of lack of fit (explained_by_jitter).
   double jitter = 0;
 };
 
@@ -941,6 +941,40 @@ inline double noise_level(double sigma, const Fitting_settings& s)
   return std::max(noise_factor * std::sqrt(2.0) * sigma, 0.125 * s.tolerance);
 }
 
+// The jitter again, from the distance of each vertex to the parabola fitted
+// (least squares, chord-length parameters) through its two neighbours on
+// either side, across the parabola's tangent: free of the curvature term,
+// which sparse vertices make large (edges of 10 s on a radius of 50 s add
+// 1 s), so that the test of lack of fit does not take the bend of a curve for
+// jitter.  With evenly spaced vertices the prediction at the vertex is
+// 2/3 (p[i-1] + p[i+1]) - 1/6 (p[i-2] + p[i+2]), its error of variance
+// 35/18 sigma^2 per coordinate, and the distance has a median of 1.642 sigma.
+// Fewer than 7 vertices: the chord estimate (vertex_jitter).
+inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic)
+{
+  const std::size_t n = p.size();
+  if (n < 7) return vertex_jitter(p, cyclic);
+  std::vector<double> d;
+  for (std::size_t i = cyclic ? 0 : 2; i < (cyclic ? n : n - 2); ++i) {
+    const V3* q[4] = {&p[(i + n - 2) % n], &p[(i + n - 1) % n], &p[(i + 1) % n], &p[(i + 2) % n]};
+    const double before = -(p[i] - *q[1]).norm(), after = (*q[2] - p[i]).norm();
+    const double t[4] = {before - (*q[1] - *q[0]).norm(), before, after, after + (*q[3] - *q[2]).norm()};
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero(), B = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d phi(1, t[k], t[k] * t[k]);
+      A += phi * phi.transpose();
+      B += phi * q[k]->transpose();
+    }
+    // Rows of C: the parabola's point at the vertex, its tangent, half its second derivative.
+    const Eigen::Matrix3d C = A.ldlt().solve(B);
+    const V3 at = C.row(0).transpose(), tangent = C.row(1).transpose();
+    if (!C.allFinite() || !(tangent.norm() > 0)) continue;
+    const V3 u = tangent.normalized(), r = p[i] - at;
+    d.push_back((r - r.dot(u) * u).norm());
+  }
+  return d.size() >= 3 ? median(d) / 1.642 : vertex_jitter(p, cyclic);
+}
+
 // ---------------------------------------------------------------------------
 // Splits where the curvature changes: a crease that runs straight into a
 // circular arc tangentially (a fillet between two flat faces) has no corner,
@@ -1617,8 +1651,9 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<V3>& p = polylines[k];
     Fitting_settings s = settings;
-    s.jitter = vertex_jitter(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p, closed(p));
-    s.noise = noise_level(s.jitter, settings);
+    const std::vector<V3> vertices = closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p;
+    s.noise = noise_level(vertex_jitter(vertices, closed(p)), settings);
+    s.jitter = curvature_free_jitter(vertices, closed(p));
     std::vector<char> smooth;
     if (!closed(p)) {
       // A polyline that is one line or one arc has no corner worth the name.
