@@ -367,7 +367,8 @@ TEST(FeatureCurvesOptions, DefaultsAgreeWithTheLibrary)
     return s.str();
   };
   EXPECT_EQ(find_parameter_option("--kappa")->default_text, text(D::neighbor_radius_factor));
-  const std::string growth = " / omega, times (k / 24)^" + text(D::threshold_growth_exponent) + " for k > 24 neighbours";
+  const std::string growth =
+    " / omega, times (k / 24)^" + text(D::threshold_growth_exponent) + " for k > 24 neighbours";
   EXPECT_EQ(find_parameter_option("--upper-bound")->default_text, text(D::ridge_threshold_factor) + growth);
   EXPECT_EQ(find_parameter_option("--lower-bound")->default_text, text(D::valley_threshold_factor) + growth);
   EXPECT_EQ(find_parameter_option("--delta")->default_text, text(D::correlation_radius_factor) + " omega");

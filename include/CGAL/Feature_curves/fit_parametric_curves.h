@@ -300,28 +300,27 @@ struct Parametric_curve_network
      polyline that nothing else ends on becomes a full circle when it is one;
      otherwise it is opened at its corners (or at its first vertex and the
      vertex farthest from it) and fitted as open pieces.  When no spline with
-     up to `maximum_control_points` control points (nor more than the
-     vertices) fits, the closest of them is kept, and its `fitting_error`
-     exceeds the tolerance.  A fit whose root mean square distance exceeds
-     3/8 of the tolerance must moreover leave no more than the jitter of the
-     vertices explains (a test of lack of fit): its sum of squared distances
-     at most sigma^2 times the upper 0.1% point of chi-square with 2 n - p
-     degrees of freedom, for n vertices and p = 4 for a line, 6 for an arc
-     and 3 per inner control point of a spline, sigma the jitter estimated
-     from the median distance of a vertex to the parabola through its two
-     neighbours on either side (free of the curvature, unlike the estimate
-     below, which sparse vertices inflate); a free-form crease that an arc
-     follows within the tolerance but far beyond its jitter is a spline.  A line within the tolerance
-     still gives way to an arc whose root mean square distance is within the
-     level of the noise and under 0.7 times the line's, when the line's
-     exceeds that level, or
-     when the arc bows away from its chord by half the tolerance at least
-     and an F-test at 1% finds it significant (the line's sum of squared
-     distances against the arc's, with 2 and 2 n - 6 degrees of freedom for
-     n vertices): the level is twice the root mean square distance that the
-     jitter of the vertices alone gives, sqrt(2) sigma, with sigma estimated
-     from the median distance of a vertex to the chord of its two neighbours,
-     and at least an eighth of the tolerance.
+     up to `maximum_control_points` control points (nor more than the vertices)
+     fits, the closest of them is kept, and its `fitting_error` exceeds the
+     tolerance.  A fit whose root mean square distance exceeds 3/8 of the
+     tolerance must moreover leave no more than the jitter of the vertices
+     explains (a test of lack of fit): its sum of squared distances at most
+     sigma^2 times the upper 0.1% point of chi-square with 2 n - p degrees of
+     freedom, for n vertices and p = 4 for a line, 6 for an arc and 3 per inner
+     control point of a spline, sigma the jitter estimated from the median
+     distance of a vertex to the parabola through its two neighbours on either
+     side (free of the curvature, unlike the estimate below, which sparse
+     vertices inflate); a free-form crease that an arc follows within the
+     tolerance but far beyond its jitter is a spline.  A line within the
+     tolerance still gives way to an arc whose root mean square distance is
+     within the level of the noise and under 0.7 times the line's, when the
+     line's exceeds that level, or when the arc bows away from its chord by
+     half the tolerance at least and an F-test at 1% finds it significant (the
+     line's sum of squared distances against the arc's, with 2 and 2 n - 6
+     degrees of freedom for n vertices): the level is twice the root mean
+     square distance that the jitter of the vertices alone gives, sqrt(2)
+     sigma, with sigma estimated from the median distance of a vertex to the
+     chord of its two neighbours, and at least an eighth of the tolerance.
      Then a piece that only a spline fits is split where its curvature changes,
      as where a straight crease runs tangentially into a fillet: into two to
      four parts, lines and arcs in turn, each fitting its type within the
