@@ -727,7 +727,7 @@ inline double two_sided_error(const Primitive& c, const std::vector<V3>& p, cons
 // noise, 2.8 s off the truth where their vertices were within 1 s).  Below
 // the floor every fit within the tolerance passes: the vertices of a clean
 // polyline err together along it, so their differences see less than the
-// models leave (the lines of the clean cube leave 2 to 2.5 times the root
+// models leave (the lines of the clean cube leave 1.2 to 2.3 times the root
 // mean square that the jitter of the chord estimate gives).
 constexpr double lack_of_fit_floor = 0.375;
 constexpr double lack_of_fit_z = 3.09; // the upper 0.1% point of the normal law
