@@ -437,15 +437,14 @@ TEST(FitParametricCurvesTypes, JitterEstimateIsFreeOfTheCurvature)
 {
   namespace P = CGAL::Feature_curves::internal::parametric;
   const double radius = 50 * s;
-  std::mt19937 rng(7);
-  std::normal_distribution<double> g(0.0, 0.3 * s);
-  std::vector<P::V3> exact, jittered;
-  for (int i = 0; i < 40; ++i) {
-    const P::V3 v(radius * std::cos(0.2 * i), radius * std::sin(0.2 * i), 0.0);
-    const double dx = g(rng), dy = g(rng), dz = g(rng);
-    exact.push_back(v);
-    jittered.push_back(v + P::V3(dx, dy, dz));
-  }
+  Polyline circle;
+  for (int i = 0; i < 40; ++i) circle.emplace_back(radius * std::cos(0.2 * i), radius * std::sin(0.2 * i), 0.0);
+  auto vertices = [](const Polyline& p) {
+    std::vector<P::V3> v;
+    for (const Point_3& x : p) v.push_back(P::to_eigen(x));
+    return v;
+  };
+  const std::vector<P::V3> exact = vertices(circle), jittered = vertices(noisy(circle, 7, 0.3 * s));
   const double on_circle = P::curvature_free_jitter(exact, false), chord = P::vertex_jitter(exact, false);
   const double found = P::curvature_free_jitter(jittered, false);
   std::cout << "[ measured ] jitter of exact vertices on the circle: " << on_circle / s << " s (chord estimate "

@@ -279,7 +279,7 @@ inline std::string number_text(double x)
 
 inline std::string times_omega(double factor) { return number_text(factor) + " omega"; }
 // The default curvature thresholds, as detect_feature_curves() sets them.
-inline std::string over_omega(double factor)
+inline std::string threshold_default(double factor)
 {
   const double exponent = CGAL::Feature_curves::internal::Default_parameters::threshold_growth_exponent;
   const std::string k = std::to_string(Fit_defaults::number_of_neighbors);
@@ -374,10 +374,11 @@ inline const std::vector<Parameter_option>& parameter_options()
      "kappa * spacing, more on noisy points", "omega, the scale of every other length",
      &set_double<&P::neighbor_radius>},
     {"--upper-bound", "--ridge-threshold", "U", nullptr, true, "ridge_threshold",
-     over_omega(D::ridge_threshold_factor), "curvature above which a point is a ridge candidate (inf: no ridges)",
+     threshold_default(D::ridge_threshold_factor),
+     "curvature above which a point is a ridge candidate (inf: no ridges)",
      &set_double<&P::ridge_threshold, true>},
     {"--lower-bound", "--valley-threshold", "L", nullptr, true, "valley_threshold",
-     over_omega(D::valley_threshold_factor),
+     threshold_default(D::valley_threshold_factor),
      "curvature below which a point is a valley candidate, negative (-inf: no valleys)",
      &set_double<&P::valley_threshold, true>},
     {"--heuristic", nullptr, "NAME", nullptr, true, "neighborhood_policy", "ellipsoid",
