@@ -456,9 +456,11 @@ TEST(FitParametricCurvesTypes, JitterEstimateIsFreeOfTheCurvature)
 
 // A noisy helix of 1.25 turns (radius 0.5 = 10 s, rising 1.18): neither a
 // line nor planar, so a clamped cubic B-spline through the end vertices (within
-// 0.5 s of the helix' ends), whose samples are within the tolerance of the true
-// helix; a tolerance of 0.75 s gives more control points and samples within
-// 0.75 s of the helix.
+// 0.5 s of the helix' ends).  Its control points follow the jitter (Mallows'
+// Cp), not the tolerance: the spline averages the jitter of 0.15 s per
+// coordinate, and its samples are within 0.5 s of the true helix, with the
+// default tolerance of 2 s as with 0.75 s (which gives no fewer control
+// points).
 TEST(FitParametricCurvesTypes, NoisyHelixIsASpline)
 {
   const Helix h;
@@ -469,7 +471,7 @@ TEST(FitParametricCurvesTypes, NoisyHelixIsASpline)
   print_segment("helix", seg);
   ASSERT_EQ(seg.type, Curve_type::CUBIC_BSPLINE);
   const double deviation = max_distance_of_samples(seg, [&](const Point_3& p) { return h.distance_to(p); });
-  EXPECT_LT(deviation, CGAL::to_double(net.tolerance));
+  EXPECT_LT(deviation, 0.5 * s);
   EXPECT_LE(seg.fitting_error, net.tolerance);
   EXPECT_TRUE(seg.source == input.polylines[0].front());
   EXPECT_TRUE(seg.target == input.polylines[0].back());
@@ -484,7 +486,7 @@ TEST(FitParametricCurvesTypes, NoisyHelixIsASpline)
     max_distance_of_samples(fine.segments[0], [&](const Point_3& p) { return h.distance_to(p); });
   std::cout << "[ measured ] helix: samples within " << deviation / s << " s of the true helix (tolerance 2 s), "
             << fine_deviation / s << " s (tolerance 0.75 s)\n";
-  EXPECT_GT(fine.segments[0].control_points.size(), seg.control_points.size());
+  EXPECT_GE(fine.segments[0].control_points.size(), seg.control_points.size());
   EXPECT_LT(fine_deviation, 0.75 * s);
   EXPECT_LE(fine.segments[0].fitting_error, 0.75 * s);
 

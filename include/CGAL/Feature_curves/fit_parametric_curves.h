@@ -285,10 +285,17 @@ struct Parametric_curve_network
   2. Each piece is fitted with a line, else a circular arc, else a clamped
      uniform cubic B-spline with 4, 5, 6, ... control points, the first and
      the last at the end vertices (least squares on chord-length parameters,
-     themselves corrected by projection onto the curve): the first within the
-     tolerance of the piece wins.  Within the tolerance means both ways: every
-     vertex but the outliers is within the tolerance of the segment, and every
-     point of the segment within the tolerance of the polyline.  The fits are
+     themselves corrected by projection onto the curve): the simplest type
+     within the tolerance of the piece wins.  A spline gets, among the numbers
+     of control points within the tolerance, that of the least Mallows' Cp:
+     its sum of squared distances plus 2 sigma^2 per parameter (3 per inner
+     control point, sigma the jitter of the vertices, below), the splines
+     beyond the fewest control points fitted without that one's outliers; the
+     fewest control points within the tolerance would cut the bends of a noisy
+     free-form crease by up to the tolerance.  Within the tolerance means
+     both ways: every vertex but the outliers is within the tolerance of the
+     segment, and every point of the segment within the tolerance of the
+     polyline.  The fits are
      robust: vertices further than three times the median distance are left
      out of the least squares and the model refitted; the outliers are those
      further than three median distances and than the tolerance, and a model

@@ -656,8 +656,7 @@ Robust_fit robust_fit(Model& model, const std::vector<V3>& p, double tolerance, 
 
 // ---------------------------------------------------------------------------
 // Fitting one piece of a polyline: a line, else an arc (a full circle for a
-// closed loop), else a spline with as few control points as the tolerance
-// allows.
+// closed loop), else a spline (its control points chosen by Mallows' Cp).
 
 struct Piece
 {
@@ -800,44 +799,93 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
 
 // A spline may get as many control points as the piece has vertices (at
 // most the maximum): fewer leave a short piece that bends at every vertex
-// beyond the tolerance, away from its vertices.
+// beyond the tolerance, away from its vertices.  Among the splines within the
+// tolerance, the number of control points is that of the least Mallows' Cp:
+// the sum of squared distances plus `spline_penalty` sigma^2 per parameter
+// (3 per inner control point), sigma the jitter of the vertices
+// (`Fitting_settings::jitter`), an estimate of how far the spline lies from
+// the curve that the vertices sample.  The fewest control points within the
+// tolerance are too stiff on noisy polylines: they cut the bends of a
+// free-form crease by up to the tolerance (a spline of fandisk at 0.6% noise
+// lay 0.6-3.8 s from the truth, its vertices 1.2-2.15 s).  The splines with
+// more control points are fitted without the outliers of the first one
+// within the tolerance, or they would bend to follow them.
+constexpr double spline_penalty = 2.0;
+
+struct Spline_candidate
+{
+  Robust_fit fit;
+  Primitive curve;
+};
+
+inline Spline_candidate fit_spline(const std::vector<V3>& p, std::size_t m, const Fitting_settings& s)
+{
+  Spline_candidate c;
+  Spline_model spline;
+  spline.m = m;
+  c.fit = robust_fit(spline, p, s.tolerance, false);
+  if (!c.fit.defined) return c;
+  c.curve.kind = Kind::spline;
+  c.curve.control = spline.control;
+  c.curve.knots = spline.knots;
+  c.curve.source = c.curve.control.front();
+  c.curve.target = c.curve.control.back();
+  const double back = distance_to_polyline(c.curve, p, s.spacing);
+  // The end control points are the end vertices: 3 parameters per inner one.
+  c.fit.accepted = c.fit.accepted && back <= s.tolerance && explained_by_jitter(c.fit, 3.0 * double(m - 2), s);
+  c.fit.error = std::max(c.fit.error, back);
+  return c;
+}
+
+inline void keep_spline(const Spline_candidate& c, Fitted_segment& out)
+{
+  out.primitive = c.curve;
+  out.inlier = c.fit.inlier;
+  out.outliers = c.fit.outliers;
+  out.error = c.fit.error;
+  out.rms = c.fit.rms;
+  out.accepted = c.fit.accepted;
+}
+
 inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s, Fitted_segment& out)
 {
   const std::size_t cap = std::max<std::size_t>(4, std::min(s.maximum_control_points, p.size()));
+  auto next = [](std::size_t m) { return m + std::max<std::size_t>(1, m / 5); };
+  // The fewest control points within the tolerance, else the closest spline.
   bool have = false;
-  for (std::size_t m = 4; m <= cap; m += std::max<std::size_t>(1, m / 5)) {
-    Spline_model spline;
-    spline.m = m;
-    Robust_fit r = robust_fit(spline, p, s.tolerance, false);
-    if (!r.defined) continue;
-    {
-      Primitive c;
-      c.kind = Kind::spline;
-      c.control = spline.control;
-      c.knots = spline.knots;
-      c.source = c.control.front();
-      c.target = c.control.back();
-      const double back = distance_to_polyline(c, p, s.spacing);
-      // The end control points are the end vertices: 3 parameters per inner one.
-      r.accepted = r.accepted && back <= s.tolerance && explained_by_jitter(r, 3.0 * double(m - 2), s);
-      r.error = std::max(r.error, back);
-    }
-    if (!have || r.accepted || r.error < out.error) {
-      Primitive& c = out.primitive;
-      c = Primitive();
-      c.kind = Kind::spline;
-      c.control = spline.control;
-      c.knots = spline.knots;
-      c.source = c.control.front();
-      c.target = c.control.back();
-      out.inlier = r.inlier;
-      out.outliers = r.outliers;
-      out.error = r.error;
-      out.rms = r.rms;
-      out.accepted = r.accepted;
+  std::size_t m = 4;
+  for (; m <= cap && !out.accepted; m = next(m)) {
+    const Spline_candidate c = fit_spline(p, m, s);
+    if (c.fit.defined && (!have || c.fit.accepted || c.fit.error < out.error)) {
+      keep_spline(c, out);
       have = true;
     }
-    if (r.accepted) return;
+  }
+  if (out.accepted) {
+    // More control points, on the inliers of that spline, while Cp can still fall.
+    std::vector<V3> kept;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (out.inlier[i]) kept.push_back(p[i]);
+    const double per_parameter = spline_penalty * s.jitter * s.jitter;
+    double best = out.rms * out.rms * double(kept.size()) + // its squares: it has no outliers among `kept`
+                  per_parameter * 3.0 * double(out.primitive.control.size() - 2);
+    for (; m <= std::min(cap, kept.size()); m = next(m)) {
+      const double penalty = per_parameter * 3.0 * double(m - 2);
+      if (!(penalty < best)) break;
+      const Spline_candidate c = fit_spline(kept, m, s);
+      const double cost = c.fit.squares + double(c.fit.outliers) * s.tolerance * s.tolerance + penalty;
+      if (!(c.fit.defined && c.fit.accepted && cost < best)) continue;
+      best = cost;
+      // The distances were measured on the inliers only; the outliers stay outliers.
+      const std::vector<char> inlier = out.inlier;
+      const std::size_t outliers = out.outliers;
+      keep_spline(c, out);
+      std::size_t k = 0;
+      out.inlier = inlier;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (inlier[i]) out.inlier[i] = c.fit.inlier[k++];
+      out.outliers = outliers + c.fit.outliers;
+    }
   }
   if (!have) { // fewer than four points: the chord
     out.primitive = Primitive();
