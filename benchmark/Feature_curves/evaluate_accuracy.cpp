@@ -5,7 +5,7 @@
 // method's curves fitted with lines, arcs and B-splines, sampled back).
 //
 //   evaluate_accuracy [--quick] [--shapes a,b,...] [--noise 0,0.1,0.3,0.6]
-//                     [--methods m,...] [--points N] [--out DIR] [--data DIR]
+//                     [--methods m,...] [--points N] [--draw K] [--out DIR] [--data DIR]
 //                     [--models DIR] [--no-abc] [--no-normals] [--write-curves]
 //                     [--min-f1 F] [--no-parametric] [--tune-vcm [--vcm-offsets ...]]
 //
@@ -141,7 +141,8 @@ const std::vector<Shape_spec>& all_shapes()
   return s;
 }
 
-unsigned noise_seed(unsigned shape_seed) { return 1000 + shape_seed; }
+// The seed of a shape's noise; `draw` > 0 gives other draws of the same noise level.
+unsigned noise_seed(unsigned shape_seed, unsigned draw) { return 1000 + shape_seed + 100 * draw; }
 
 struct Options
 {
@@ -156,6 +157,7 @@ struct Options
   bool noise_given = false;
   std::vector<std::string> methods;
   std::size_t points = 0; // 0: the shape's own count
+  unsigned draw = 0;       // which draw of the noise (--draw)
   std::string out = "accuracy_results";
   std::string data_dir = FEATURE_CURVES_SHARED_DATA_DIR;
   std::string models_dir = FEATURE_CURVES_MODELS_DIR;
@@ -712,6 +714,7 @@ void usage(std::ostream& os)
         "                     (parametric: the ellipsoid's curves fitted with fit_parametric_curves()\n"
         "                     and sampled back; it comes with ellipsoid unless --no-parametric)\n"
         "  --points N         number of points of every shape (default: the shape's own)\n"
+        "  --draw K           the K-th draw of the noise of the synthetic shapes (default 0)\n"
         "  --out DIR          where accuracy.md and the CSV files go (default accuracy_results)\n"
         "  --data DIR         the shared data folder holding abc_labeled/ (default "
      << FEATURE_CURVES_SHARED_DATA_DIR
@@ -757,6 +760,7 @@ bool parse(int argc, char** argv, Options& o)
       o.noise_given = true;
     } else if (a == "--methods") o.methods = split(value());
     else if (a == "--points") o.points = std::stoul(value());
+    else if (a == "--draw") o.draw = unsigned(std::stoul(value()));
     else if (a == "--out") o.out = value();
     else if (a == "--data") o.data_dir = value();
     else if (a == "--models") o.models_dir = value();
@@ -922,7 +926,7 @@ int tune_vcm(const Options& o)
     Prepared_shape p;
     if (!prepare(spec, t, p, std::cout)) continue;
     for (double noise : t.noise_percent) {
-      const Shape noisy = with_noise(p.clean, noise / 100, noise_seed(spec.seed));
+      const Shape noisy = with_noise(p.clean, noise / 100, noise_seed(spec.seed, o.draw));
       for (double R : offsets)
         for (double r : convolutions) {
           std::vector<std::array<double, 6>> cov;
@@ -996,7 +1000,7 @@ int main(int argc, char** argv)
         write_polylines_file(fs::path(o.out) / "curves" / (spec.name + "_ignored.polylines.txt"), p.clean.ignored);
     }
     for (double noise : o.noise_percent) {
-      const Shape noisy = with_noise(p.clean, noise / 100, noise_seed(spec.seed));
+      const Shape noisy = with_noise(p.clean, noise / 100, noise_seed(spec.seed, o.draw));
       if (o.write_curves) { // the cloud too, so that the tool can draw it with the curves
         std::ofstream xyz((fs::path(o.out) / "curves" / file_stem(spec.name, noise, "points")).string() + ".xyz");
         xyz.precision(17);
