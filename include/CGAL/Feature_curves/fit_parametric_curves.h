@@ -283,31 +283,30 @@ struct Parametric_curve_network
      either side (step 2) turn by less than `corner_angle` at their corner, or
      when the one piece takes a simpler type: the corner was noise.
   2. Each piece is fitted with a line, else a circular arc, else a clamped
-     uniform cubic B-spline with 4, 5, 6, ... control points, the first and
-     the last at the end vertices (least squares on chord-length parameters,
+     uniform cubic B-spline with 4, 5, 6, ... control points, the first and the
+     last at the end vertices (least squares on chord-length parameters,
      themselves corrected by projection onto the curve): the simplest type
      within the tolerance of the piece wins.  A spline gets, among the numbers
-     of control points within the tolerance, that of the least Mallows' Cp:
-     its sum of squared distances plus 2 sigma^2 per parameter (3 per inner
-     control point, sigma the jitter of the vertices, below), the splines
-     beyond the fewest control points fitted without that one's outliers; the
-     fewest control points within the tolerance would cut the bends of a noisy
-     free-form crease by up to the tolerance.  Within the tolerance means
-     both ways: every vertex but the outliers is within the tolerance of the
+     of control points within the tolerance, that of the least Mallows' Cp: its
+     sum of squared distances plus 2 sigma^2 per parameter (3 per inner control
+     point, sigma the jitter of the vertices, below), the splines beyond the
+     fewest control points fitted without that one's outliers; the fewest
+     control points within the tolerance would cut the bends of a noisy
+     free-form crease by up to the tolerance.  Within the tolerance means both
+     ways: every vertex but the outliers is within the tolerance of the
      segment, and every point of the segment within the tolerance of the
-     polyline.  The fits are
-     robust: vertices further than three times the median distance are left
-     out of the least squares and the model refitted; the outliers are those
-     further than three median distances and than the tolerance, and a model
-     with more than a tenth of the vertices outliers, or more than 3 in a row,
-     does not fit.  An end that goes to a junction (step 3) is never an
-     outlier.  Lines and planes come from principal component analysis; a
-     circle from the algebraic fit of Kasa in the plane of the points,
-     followed by Gauss-Newton steps on the geometric distance.  A closed
+     polyline.  The fits are robust: vertices further than three times the
+     median distance are left out of the least squares and the model refitted;
+     the outliers are those further than three median distances and than the
+     tolerance, and a model with more than a tenth of the vertices outliers, or
+     more than 3 in a row, does not fit.  An end that goes to a junction (step
+     3) is never an outlier.  Lines and planes come from principal component
+     analysis; a circle from the algebraic fit of Kasa in the plane of the
+     points, followed by Gauss-Newton steps on the geometric distance.  A closed
      polyline that nothing else ends on becomes a full circle when it is one;
      otherwise it is opened at its corners (or at its first vertex and the
-     vertex farthest from it) and fitted as open pieces.  When no spline with
-     up to `maximum_control_points` control points (nor more than the vertices)
+     vertex farthest from it) and fitted as open pieces.  When no spline with up
+     to `maximum_control_points` control points (nor more than the vertices)
      fits, the closest of them is kept, and its `fitting_error` exceeds the
      tolerance.  A fit whose root mean square distance exceeds 3/8 of the
      tolerance must moreover leave no more than the jitter of the vertices
@@ -327,29 +326,27 @@ struct Parametric_curve_network
      degrees of freedom for n vertices): the level is twice the root mean
      square distance that the jitter of the vertices alone gives, sqrt(2)
      sigma, with sigma estimated from the median distance of a vertex to the
-     chord of its two neighbours, and at least an eighth of the tolerance.
-     Then a piece that only a spline fits is split where its curvature changes,
-     as where a straight crease runs tangentially into a fillet: into two to
-     four parts, lines and arcs in turn, each fitting its type within the
-     tolerance and at the level of the noise (an arc only where no line
-     does, of the same curvature on either half, and a line bending less
-     than half as much as its neighbouring arc by more than twice the
-     standard error that the jitter gives the curvature of its vertices, so
-     that a few vertices of a free-form curve do not pass for a line), no two
-     neighbours fitting as one; the split of least squared residuals (plus a
-     penalty of 10 noise variances per part) wins, costs within a relative
-     1e-9 counting as equal (then fewer parts, then the earlier vertex).
-     The vertex found is uncertain along the curve (a circle leaves its
-     tangent only quadratically), the tangent point of the fitted parts is
-     not: each split moves to the vertex nearest to that point (when nearer
-     by more than a tenth of a spacing) and the parts are refitted, up to
-     three rounds.  The split is kept when its parts then fit as lines and
-     arcs in turn and meet within `corner_angle`.  A free-form curve (a
-     helix, an ellipse, a wave) has no such split and stays a spline.  Each
-     split is a junction, placed at the tangent point of the line and the
-     arc (the foot of the perpendicular from the center, with its projection
-     onto the circle) or of the two arcs, when that is within 4 tolerances
-     of it.
+     chord of its two neighbours, and at least an eighth of the tolerance.  Then
+     a piece that only a spline fits is split where its curvature changes, as
+     where a straight crease runs tangentially into a fillet: into two to four
+     parts, lines and arcs in turn, each fitting its type within the tolerance
+     and at the level of the noise (an arc only where no line does, of the same
+     curvature on either half, and a line bending less than half as much as its
+     neighbouring arc by more than twice the standard error that the jitter
+     gives the curvature of its vertices, so that a few vertices of a free-form
+     curve do not pass for a line), no two neighbours fitting as one; the split
+     of least squared residuals (plus a penalty of 10 noise variances per part)
+     wins, costs within a relative 1e-9 counting as equal (then fewer parts,
+     then the earlier vertex).  The vertex found is uncertain along the curve (a
+     circle leaves its tangent only quadratically), the tangent point of the
+     fitted parts is not: each split moves to the vertex nearest to that point
+     (when nearer by more than a tenth of a spacing) and the parts are
+     refitted, up to three rounds.  The split is kept when its parts then fit as
+     lines and arcs in turn and meet within `corner_angle`.  A free-form curve
+     (a helix, an ellipse, a wave) has no such split and stays a spline.  Each
+     split is a junction, placed at the tangent point of the line and the arc
+     (the foot of the perpendicular from the center, with its projection onto
+     the circle) or of the two arcs, when that is within 4 tolerances of it.
   3. Polyline ends that are the identical point are one junction, and so is
      each corner of step 1.  Each junction is then placed at the least-squares
      meeting point of its segments: the point nearest to their tangent lines
