@@ -812,6 +812,9 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
 // within the tolerance, or they would bend to follow them.
 constexpr double spline_penalty = 2.0;
 
+// The end control points are the end vertices: 3 parameters per inner one.
+inline double spline_parameters(std::size_t m) { return 3.0 * double(m - 2); }
+
 struct Spline_candidate
 {
   Robust_fit fit;
@@ -831,8 +834,7 @@ inline Spline_candidate fit_spline(const std::vector<V3>& p, std::size_t m, cons
   c.curve.source = c.curve.control.front();
   c.curve.target = c.curve.control.back();
   const double back = distance_to_polyline(c.curve, p, s.spacing);
-  // The end control points are the end vertices: 3 parameters per inner one.
-  c.fit.accepted = c.fit.accepted && back <= s.tolerance && explained_by_jitter(c.fit, 3.0 * double(m - 2), s);
+  c.fit.accepted = c.fit.accepted && back <= s.tolerance && explained_by_jitter(c.fit, spline_parameters(m), s);
   c.fit.error = std::max(c.fit.error, back);
   return c;
 }
@@ -853,11 +855,13 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
   auto next = [](std::size_t m) { return m + std::max<std::size_t>(1, m / 5); };
   // The fewest control points within the tolerance, else the closest spline.
   bool have = false;
+  double first_squares = 0;
   std::size_t m = 4;
   for (; m <= cap && !out.accepted; m = next(m)) {
     const Spline_candidate c = fit_spline(p, m, s);
     if (c.fit.defined && (!have || c.fit.accepted || c.fit.error < out.error)) {
       keep_spline(c, out);
+      first_squares = c.fit.squares;
       have = true;
     }
   }
@@ -867,24 +871,27 @@ inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s
     for (std::size_t i = 0; i < p.size(); ++i)
       if (out.inlier[i]) kept.push_back(p[i]);
     const double per_parameter = spline_penalty * s.jitter * s.jitter;
-    double best = out.rms * out.rms * double(kept.size()) + // its squares: it has no outliers among `kept`
-                  per_parameter * 3.0 * double(out.primitive.control.size() - 2);
+    double best = first_squares + per_parameter * spline_parameters(out.primitive.control.size());
+    Spline_candidate chosen;
     for (; m <= std::min(cap, kept.size()); m = next(m)) {
-      const double penalty = per_parameter * 3.0 * double(m - 2);
-      if (!(penalty < best)) break;
-      const Spline_candidate c = fit_spline(kept, m, s);
+      const double penalty = per_parameter * spline_parameters(m);
+      if (!(penalty < best)) break; // no more control points can cost less
+      Spline_candidate c = fit_spline(kept, m, s);
       const double cost = c.fit.squares + double(c.fit.outliers) * s.tolerance * s.tolerance + penalty;
-      if (!(c.fit.defined && c.fit.accepted && cost < best)) continue;
-      best = cost;
-      // The distances were measured on the inliers only; the outliers stay outliers.
-      const std::vector<char> inlier = out.inlier;
-      const std::size_t outliers = out.outliers;
-      keep_spline(c, out);
-      std::size_t k = 0;
-      out.inlier = inlier;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (inlier[i]) out.inlier[i] = c.fit.inlier[k++];
-      out.outliers = outliers + c.fit.outliers;
+      if (c.fit.defined && c.fit.accepted && cost < best) {
+        best = cost;
+        chosen = std::move(c);
+      }
+    }
+    if (chosen.fit.defined) {
+      // Its distances were measured on the inliers only; the outliers of the first stay outliers.
+      std::vector<char> inlier = out.inlier;
+      for (std::size_t i = 0, k = 0; i < p.size(); ++i)
+        if (inlier[i]) inlier[i] = chosen.fit.inlier[k++];
+      const std::size_t outliers = out.outliers + chosen.fit.outliers;
+      keep_spline(chosen, out);
+      out.inlier = std::move(inlier);
+      out.outliers = outliers;
     }
   }
   if (!have) { // fewer than four points: the chord
