@@ -569,6 +569,51 @@ TEST(FitParametricCurvesCorners, SharpCornerSplitsIntoTwoLines)
   EXPECT_LE(last.fitting_error, net.tolerance);
 }
 
+// A sparse polyline (edges of 5 s, as the detector's on noisy clouds) runs
+// 60 s along x and turns by a right angle two edges (10 s) before its end,
+// closer to the end than the window of the corners (3 median edges, 15 s):
+// the leg has two edges and a third of a window, so the turn is a corner.
+// Over 8 noise draws (0.15 s): two LINEs meeting at a junction within 0.5 s
+// of the corner (measured 0.28 s), each within 4 degrees of its leg (2.5: the
+// short leg has three vertices), every sample of the fit within 0.75 s of
+// the true polyline (0.48 s).  Before the corners near the ends, the whole
+// was one spline, which rounded the corner.
+TEST(FitParametricCurvesCorners, CornerNearTheEndOfASparsePolylineSplitsIt)
+{
+  const Point_3 a(0, 0, 0), corner(60 * s, 0, 0), b(60 * s, 10 * s, 0);
+  Polyline exact = straight_polyline(a, corner, 5 * s);
+  const Polyline leg = straight_polyline(corner, b, 5 * s);
+  ASSERT_EQ(leg.size(), 3u);
+  exact.insert(exact.end(), leg.begin() + 1, leg.end());
+  auto to_truth = [&](const Point_3& x) {
+    return std::min(distance_to_segment(x, a, corner), distance_to_segment(x, corner, b));
+  };
+  double worst_junction = 0, worst_angle = 0, worst_sample = 0;
+  for (unsigned seed = 31; seed < 39; ++seed) {
+    const Parametric_network net = fit({noisy(exact, seed)});
+    ASSERT_EQ(net.size(), 2u);
+    ASSERT_EQ(net.junctions.size(), 1u);
+    const Parametric_segment &first = net.segments[0], &last = net.segments[1];
+    if (seed == 31) {
+      print_segment("corner near the end, long leg", first);
+      print_segment("corner near the end, short leg", last);
+    }
+    EXPECT_EQ(first.type, Curve_type::LINE);
+    EXPECT_EQ(last.type, Curve_type::LINE);
+    EXPECT_TRUE(bitwise_equal(first.target, last.source));
+    worst_junction = std::max(worst_junction, distance(net.junctions[0], corner));
+    worst_angle = std::max({worst_angle, line_angle(first.target - first.source, corner - a),
+                            line_angle(last.target - last.source, b - corner)});
+    worst_sample = std::max({worst_sample, max_distance_of_samples(first, to_truth),
+                             max_distance_of_samples(last, to_truth)});
+  }
+  std::cout << "[ measured ] corner near the end: junction within " << worst_junction / s << " s, legs within "
+            << worst_angle << " degrees, samples within " << worst_sample / s << " s\n";
+  EXPECT_LT(worst_junction, 0.5 * s);
+  EXPECT_LT(worst_angle, 4.0);
+  EXPECT_LT(worst_sample, 0.75 * s);
+}
+
 // A noisy line of length 1.5 (30 s) along e1 in a tilted plane, continued
 // without a turn by an arc of radius 1 (20 s) over 90 degrees; and a line, a
 // quarter of a circle of radius 0.5 (10 s) and a line along e2.

@@ -277,7 +277,11 @@ struct Parametric_curve_network
      before the vertex and that over a window after it (4 average spacings, or
      three times the median edge of the polyline if that is longer) differ by
      more than `corner_angle`, the largest turns first, at least a window
-     apart.  Stray vertices (runs of one to three that make a detour longer
+     apart.  Nearer than a window to an end of an open polyline, a vertex is
+     a corner when the leg to the end has two edges and 0.3 windows at least
+     (that leg's chord is then the direction on that side): the detector's
+     polylines often turn into a junction a few sparse vertices before they
+     end.  Stray vertices (runs of one to three that make a detour longer
      than twice their chord plus twice the tolerance) are skipped there.  Two
      pieces that fit as one are merged again when the segments fitted on
      either side (step 2) turn by less than `corner_angle` at their corner, or

@@ -1273,7 +1273,15 @@ inline void refine_splits(const std::vector<V3>& q, std::vector<std::size_t>& sp
 // the window before the vertex and that over the window after it differ by
 // more than the corner angle, the largest turns first, at least a window
 // apart.  On a closed loop (`cyclic`, the last vertex not repeated) the
-// windows wrap around.
+// windows wrap around.  On an open polyline a vertex nearer than a window to
+// an end is a corner too when the leg to that end has `end_leg_edges` edges
+// and `end_leg_share` of a window at least (the chord to the end vertex is
+// then that side's direction): the detector's polylines often turn into a
+// junction a few sparse vertices before their end (on fandisk at 0.3% noise,
+// a right angle 12 s from the end with 5 s edges, which a spline then
+// rounded 3 s off the crease).
+constexpr std::size_t end_leg_edges = 2;
+constexpr double end_leg_share = 0.3;
 
 inline std::vector<std::size_t> find_turns(const std::vector<V3>& p, bool cyclic, const Fitting_settings& s)
 {
@@ -1305,8 +1313,14 @@ inline std::vector<std::size_t> find_turns(const std::vector<V3>& p, bool cyclic
 
   std::vector<std::pair<double, std::size_t>> candidates; // (cosine, vertex)
   for (std::size_t i = cyclic ? 0 : 1; i + (cyclic ? 0 : 1) < n; ++i) {
-    if (!cyclic && (L[i] < w || L[i] > total - w)) continue;
-    const V3 before = p[i] - at(L[i] - w), after = at(L[i] + w) - p[i];
+    if (!cyclic) {
+      auto short_leg = [&](double length, std::size_t edges) {
+        return length < w && !(length >= end_leg_share * w && edges >= end_leg_edges);
+      };
+      if (short_leg(L[i], i) || short_leg(total - L[i], n - 1 - i)) continue;
+    }
+    const V3 before = p[i] - at(cyclic ? L[i] - w : std::max(0.0, L[i] - w));
+    const V3 after = at(cyclic ? L[i] + w : std::min(total, L[i] + w)) - p[i];
     if (!(before.norm() > 0 && after.norm() > 0)) continue;
     const double c = before.normalized().dot(after.normalized());
     if (c < s.corner_cosine) candidates.emplace_back(c, i);
