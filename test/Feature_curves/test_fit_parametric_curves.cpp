@@ -1,8 +1,10 @@
 // Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
 // an arc, a helix and a sine wave recover their type and parameters; a sharp
-// corner splits a polyline into two lines; a line running tangentially into an
-// arc is split into a line and an arc where the curvature changes; junctions stay junctions (bitwise
-// identical end points); a closed square opens at its corners; the cube of
+// corner splits a polyline into two lines, also near its end; a line running
+// tangentially into an arc is split into a line and an arc where the
+// curvature changes; junctions stay junctions (bitwise identical end points),
+// and a line whose junctions are off it follows its vertices; a closed square
+// opens at its corners; the cube of
 // detect_feature_curves() gives 12 lines meeting in 8 corners; fandisk's
 // straight and circular creases are typed as lines and arcs; sampling back;
 // the named parameters are read; bad input is refused.
@@ -802,6 +804,45 @@ TEST(FitParametricCurvesJunctions, SharedEndsStayBitwiseIdentical)
   EXPECT_EQ(sampled.types[0], Feature_type::RIDGE);
   EXPECT_EQ(sampled.types[1], Feature_type::VALLEY);
   EXPECT_EQ(sampled.types[2], Feature_type::RIDGE);
+}
+
+// A line whose junctions lie off it: a crease 100 s long along x (vertices
+// 2 s apart, noise 0.15 s) whose end vertices hook 1.5 s aside, to junctions
+// that two exact polylines running on along y = 1.5 s hold there (a crease
+// detected twice, side by side, as on noisy ABC clouds).  The line fitted to
+// the vertices lies about 0.06 s from the crease; moved to the junctions
+// (placed 1.37 s aside, between it and the exact polylines) it would lie
+// 1.4 s off over its whole length.  It becomes the spline through
+// the junctions nearest to the vertices: over 8 noise draws its samples
+// between 15 s and 85 s are within 0.6 s of the crease (measured 0.49 s),
+// its ends the junctions (bitwise); the two others stay lines.
+TEST(FitParametricCurvesJunctions, LineWhoseJunctionsAreOffFollowsItsVertices)
+{
+  const Point_3 j1(0, 1.5 * s, 0), j2(100 * s, 1.5 * s, 0);
+  const Polyline before = straight_polyline(Point_3(-100 * s, 1.5 * s, 0), j1, 5 * s);
+  const Polyline after = straight_polyline(j2, Point_3(200 * s, 1.5 * s, 0), 5 * s);
+  double worst = 0;
+  for (unsigned seed = 32; seed < 40; ++seed) {
+    Polyline crease = noisy(straight_polyline(Point_3(0, 0, 0), Point_3(100 * s, 0, 0), 2 * s), seed);
+    crease.front() = j1;
+    crease.back() = j2;
+    const Parametric_network net = fit({before, crease, after});
+    ASSERT_EQ(net.size(), 3u);
+    ASSERT_EQ(net.junctions.size(), 2u);
+    const Parametric_segment& c = net.segments[1];
+    if (seed == 32) print_segment("junctions off the line, the crease", c);
+    EXPECT_EQ(net.segments[0].type, Curve_type::LINE);
+    EXPECT_EQ(net.segments[2].type, Curve_type::LINE);
+    EXPECT_EQ(c.type, Curve_type::CUBIC_BSPLINE);
+    EXPECT_TRUE(bitwise_equal(c.source, net.junctions[c.source_junction]));
+    EXPECT_TRUE(bitwise_equal(c.target, net.junctions[c.target_junction]));
+    EXPECT_TRUE(bitwise_equal(net.segments[0].target, c.source));
+    EXPECT_TRUE(bitwise_equal(c.target, net.segments[2].source));
+    for (const Point_3& x : c.sample(0.25 * s))
+      if (x.x() > 15 * s && x.x() < 85 * s) worst = std::max(worst, std::hypot(x.y(), x.z()));
+  }
+  std::cout << "[ measured ] junctions off the line: samples within " << worst / s << " s of the crease\n";
+  EXPECT_LT(worst, 0.6 * s);
 }
 
 // A closed noisy square of side 1.5 (30 s): four lines, four junctions of

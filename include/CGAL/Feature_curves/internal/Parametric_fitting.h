@@ -1549,6 +1549,47 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
   c.angle = angle;
 }
 
+// A line or an arc whose ends move to junctions off its line or circle (the
+// detector's junction vertex off the crease, or two junctions merged into
+// one) pivots or slides away from its vertices, which no longer tell where
+// it lies: on a noisy ABC cloud (00007043) a line 100 s long slid 2 s off
+// its crease to meet its junctions.  When the move makes the root mean square
+// distance of its inliers more than `moved_end_growth` times what it was and
+// more than `moved_end_floor` tolerances, the segment becomes the spline
+// through the new ends nearest to its vertices (its control points chosen as
+// in fit_spline_piece), when that spline is nearer to them.
+constexpr double moved_end_growth = 2.0;
+constexpr double moved_end_floor = 0.25;
+
+inline double rms_distance(const Primitive& c, const std::vector<V3>& p, const std::vector<char>& inlier,
+                           double spacing)
+{
+  const double length = c.length();
+  double squares = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (inlier[i]) squares += std::pow(c.distance(p[i], spacing, length), 2);
+  return std::sqrt(squares / double(std::max<std::size_t>(1, count(inlier))));
+}
+
+inline void follow_moved_ends(Fitted_segment& f, double rms_before, const Fitting_settings& s)
+{
+  const Primitive& c = f.primitive;
+  if (c.kind == Kind::spline || c.source == c.target || f.points.size() < 4) return;
+  const double rms_after = rms_distance(c, f.points, f.inlier, s.spacing);
+  if (!(rms_after > moved_end_growth * rms_before && rms_after > moved_end_floor * s.tolerance)) return;
+  std::vector<V3> through = f.points;
+  through.front() = c.source;
+  through.back() = c.target;
+  Fitted_segment spline = f;
+  spline.accepted = false;
+  fit_spline_piece(through, s, spline);
+  if (spline.primitive.kind == Kind::spline &&
+      rms_distance(spline.primitive, f.points, f.inlier, s.spacing) < rms_after) {
+    spline.points = f.points;
+    f = std::move(spline);
+  }
+}
+
 // ---------------------------------------------------------------------------
 // The pieces of a polyline.
 
@@ -1819,7 +1860,10 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
   for (Fitted_segment& f : result.segments) {
     const V3 source = f.source_junction != none ? result.junctions[f.source_junction] : f.primitive.source;
     const V3 target = f.target_junction != none ? result.junctions[f.target_junction] : f.primitive.target;
+    const double rms_before =
+      f.primitive.kind == Kind::spline ? 0.0 : rms_distance(f.primitive, f.points, f.inlier, settings.spacing);
     move_ends(f, source, target, settings);
+    follow_moved_ends(f, rms_before, settings);
     // The error of the final segment, both ways: from the vertices (outliers
     // excepted) to it, and from it to the polyline of the vertices.
     const bool full_circle = f.primitive.kind == Kind::arc && f.primitive.source == f.primitive.target;
