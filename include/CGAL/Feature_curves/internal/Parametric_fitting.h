@@ -1390,7 +1390,7 @@ inline void local_line(const Primitive& c, const V3& x, double spacing, V3& q, V
 // closest to it, pulled weakly towards the former junction `j0` so that
 // segments meeting (almost) in line keep it where it was along their
 // direction; three rounds, each from the previous estimate.  A point that
-// would move further than three tolerances from j0 is not trusted: the mean
+// would move further than the tolerance from j0 is not trusted: the mean
 // of the closest points is used instead.
 inline V3 meeting_point(const std::vector<const Fitted_segment*>& segments, const V3& j0, const Fitting_settings& s)
 {
