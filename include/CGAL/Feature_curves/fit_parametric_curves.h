@@ -367,9 +367,10 @@ struct Parametric_curve_network
      root mean square of their distances more than doubled, and above a
      quarter of the tolerance: a junction off its line, as where a crease was
      detected twice side by side) becomes the spline through its new ends
-     nearest to the vertices, when that spline is nearer.  Moving the ends can take a segment beyond the tolerance of its
-     polyline, by a fraction of it (up to about 1.5 times the tolerance on the
-     example models); `fitting_error` is measured after the move.
+     nearest to the vertices, when that spline is nearer.  Moving the ends
+     can take a segment beyond the tolerance of its polyline, by a fraction
+     of it (up to about 1.5 times the tolerance on the example models);
+     `fitting_error` is measured after the move.
 
   The tolerance should exceed about three times the noise of the polylines'
   vertices, or noise will be fitted with splines.  The default, 2 average

@@ -1584,10 +1584,8 @@ inline void follow_moved_ends(Fitted_segment& f, double rms_before, const Fittin
   spline.accepted = false;
   fit_spline_piece(through, s, spline);
   if (spline.primitive.kind == Kind::spline &&
-      rms_distance(spline.primitive, f.points, f.inlier, s.spacing) < rms_after) {
-    spline.points = f.points;
+      rms_distance(spline.primitive, f.points, f.inlier, s.spacing) < rms_after)
     f = std::move(spline);
-  }
 }
 
 // ---------------------------------------------------------------------------
