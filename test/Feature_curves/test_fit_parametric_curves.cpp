@@ -587,11 +587,10 @@ TEST(FitParametricCurvesCorners, CornerNearTheEndOfASparsePolylineSplitsIt)
   const Polyline leg = straight_polyline(corner, b, 5 * s);
   ASSERT_EQ(leg.size(), 3u);
   exact.insert(exact.end(), leg.begin() + 1, leg.end());
-  auto to_truth = [&](const Point_3& x) {
-    return std::min(distance_to_segment(x, a, corner), distance_to_segment(x, corner, b));
-  };
+  auto to_truth = [&](const Point_3& x) { return distance_to_polyline(x, exact); };
   double worst_junction = 0, worst_angle = 0, worst_sample = 0;
   for (unsigned seed = 31; seed < 39; ++seed) {
+    SCOPED_TRACE(seed);
     const Parametric_network net = fit({noisy(exact, seed)});
     ASSERT_EQ(net.size(), 2u);
     ASSERT_EQ(net.junctions.size(), 1u);
@@ -823,6 +822,7 @@ TEST(FitParametricCurvesJunctions, LineWhoseJunctionsAreOffFollowsItsVertices)
   const Polyline after = straight_polyline(j2, Point_3(200 * s, 1.5 * s, 0), 5 * s);
   double worst = 0;
   for (unsigned seed = 32; seed < 40; ++seed) {
+    SCOPED_TRACE(seed);
     Polyline crease = noisy(straight_polyline(Point_3(0, 0, 0), Point_3(100 * s, 0, 0), 2 * s), seed);
     crease.front() = j1;
     crease.back() = j2;

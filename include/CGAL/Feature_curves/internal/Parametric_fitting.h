@@ -1300,9 +1300,9 @@ inline std::vector<std::size_t> find_turns(const std::vector<V3>& p, bool cyclic
   const double w = std::max(s.window, 3 * median(edges));
   if (!(total > (cyclic ? 3 : 2) * w)) return corners;
 
-  // The point at arc length x (wrapped on a loop).
+  // The point at arc length x (wrapped on a loop, clamped to the ends otherwise).
   auto at = [&](double x) -> V3 {
-    if (cyclic) x = std::fmod(std::fmod(x, total) + total, total);
+    x = cyclic ? std::fmod(std::fmod(x, total) + total, total) : std::min(total, std::max(0.0, x));
     const std::size_t last = cyclic ? n : n - 1;
     std::size_t j = std::size_t(std::upper_bound(L.begin(), L.begin() + std::ptrdiff_t(last) + 1, x) - L.begin());
     j = std::min(std::max<std::size_t>(j, 1), last);
@@ -1319,8 +1319,7 @@ inline std::vector<std::size_t> find_turns(const std::vector<V3>& p, bool cyclic
       };
       if (short_leg(L[i], i) || short_leg(total - L[i], n - 1 - i)) continue;
     }
-    const V3 before = p[i] - at(cyclic ? L[i] - w : std::max(0.0, L[i] - w));
-    const V3 after = at(cyclic ? L[i] + w : std::min(total, L[i] + w)) - p[i];
+    const V3 before = p[i] - at(L[i] - w), after = at(L[i] + w) - p[i];
     if (!(before.norm() > 0 && after.norm() > 0)) continue;
     const double c = before.normalized().dot(after.normalized());
     if (c < s.corner_cosine) candidates.emplace_back(c, i);
@@ -1505,13 +1504,13 @@ inline bool arc_through(const V3& A, const V3& B, const Primitive& fitted, const
   return out.angle > 0 && middle < out.angle && std::isfinite(out.radius);
 }
 
-// Moves the ends of a fitted segment to `source` and `target`.  A line takes
-// them as its end points and a spline as its end control points (a clamped
-// spline passes through them).  An arc becomes the arc through the new ends
-// nearest to the vertices (`arc_through`), when that arc still fits them;
-// otherwise it keeps its circle, ends at the new points exactly, and its
-// angle is that between the projections of the new ends.
-inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, const Fitting_settings& s)
+// Places the ends of a fitted segment at `source` and `target`.  A line
+// takes them as its end points and a spline as its end control points (a
+// clamped spline passes through them).  An arc becomes the arc through the
+// new ends nearest to the vertices (`arc_through`), when that arc still fits
+// them; otherwise it keeps its circle, ends at the new points exactly, and
+// its angle is that between the projections of the new ends.
+inline void place_ends(Fitted_segment& f, const V3& source, const V3& target, const Fitting_settings& s)
 {
   Primitive& c = f.primitive;
   switch (c.kind) {
@@ -1571,18 +1570,27 @@ inline double rms_distance(const Primitive& c, const std::vector<V3>& p, const s
   return std::sqrt(squares / double(std::max<std::size_t>(1, count(inlier))));
 }
 
-inline void follow_moved_ends(Fitted_segment& f, double rms_before, const Fitting_settings& s)
+// Moves the ends of a fitted segment to `source` and `target` (place_ends),
+// a line or an arc that the move takes away from its vertices becoming the
+// spline through them (above).
+inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, const Fitting_settings& s)
 {
+  if (f.primitive.kind == Kind::spline) {
+    place_ends(f, source, target, s);
+    return;
+  }
+  const double rms_before = rms_distance(f.primitive, f.points, f.inlier, s.spacing);
+  place_ends(f, source, target, s);
   const Primitive& c = f.primitive;
-  if (c.kind == Kind::spline || c.source == c.target || f.points.size() < 4) return;
+  if (c.source == c.target) return; // a full circle
   const double rms_after = rms_distance(c, f.points, f.inlier, s.spacing);
   if (!(rms_after > moved_end_growth * rms_before && rms_after > moved_end_floor * s.tolerance)) return;
   std::vector<V3> through = f.points;
-  through.front() = c.source;
-  through.back() = c.target;
+  through.front() = source;
+  through.back() = target;
   Fitted_segment spline = f;
   spline.accepted = false;
-  fit_spline_piece(through, s, spline);
+  fit_spline_piece(through, s, spline); // fewer than four vertices: a chord, not taken
   if (spline.primitive.kind == Kind::spline &&
       rms_distance(spline.primitive, f.points, f.inlier, s.spacing) < rms_after)
     f = std::move(spline);
@@ -1858,10 +1866,7 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
   for (Fitted_segment& f : result.segments) {
     const V3 source = f.source_junction != none ? result.junctions[f.source_junction] : f.primitive.source;
     const V3 target = f.target_junction != none ? result.junctions[f.target_junction] : f.primitive.target;
-    const double rms_before =
-      f.primitive.kind == Kind::spline ? 0.0 : rms_distance(f.primitive, f.points, f.inlier, settings.spacing);
     move_ends(f, source, target, settings);
-    follow_moved_ends(f, rms_before, settings);
     // The error of the final segment, both ways: from the vertices (outliers
     // excepted) to it, and from it to the polyline of the vertices.
     const bool full_circle = f.primitive.kind == Kind::arc && f.primitive.source == f.primitive.target;
