@@ -21,6 +21,25 @@ if(FEATURE_CURVES_BUILD_TESTS)
   add_test(NAME evaluate_accuracy_quick
            COMMAND evaluate_accuracy --quick --min-f1 0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
   set_tests_properties(evaluate_accuracy_quick PROPERTIES TIMEOUT 300)
+
+  # compare_parametric.py (the paired differences that scripts/run_draws.sh
+  # tabulates) on hand-made CSV files whose means and standard errors are
+  # worked out by hand: two draws of fandisk (+0.01 and -0.03: -0.0100 ±
+  # 0.0200), three ABC models (+0.02, -0.04, 0: -0.0067 ± 0.0176); a folder
+  # without its CSV is refused.  Skipped without a python3.
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  if(Python3_Interpreter_FOUND)
+    set(compare ${CMAKE_CURRENT_SOURCE_DIR}/compare_parametric.py)
+    set(tables ${CMAKE_CURRENT_SOURCE_DIR}/tests/compare_parametric)
+    add_test(NAME compare_parametric_differences
+             COMMAND ${Python3_EXECUTABLE} ${compare} --abc ${tables}/abc ${tables}/draw_0 ${tables}/draw_1)
+    set_tests_properties(compare_parametric_differences PROPERTIES PASS_REGULAR_EXPRESSION
+      "\\| abc_noisy \\(mean of models\\) \\| 3 \\| 0\\.6000 \\| -0\\.0067 ± 0\\.0176 \\| -0\\.0400 \\| 1 \\|\n\\| cube 0\\.6% \\| 2 \\| 0\\.9950 \\| \\+0\\.0050 ± 0\\.0050 \\| \\+0\\.0000 \\| 0 \\|\n\\| fandisk 0\\.3% \\| 2 \\| 0\\.9000 \\| -0\\.0100 ± 0\\.0200 \\| -0\\.0300 \\| 1 \\|\n$")
+    add_test(NAME compare_parametric_refuses_a_folder_without_results
+             COMMAND ${Python3_EXECUTABLE} ${compare} ${tables}/abc)
+    set_tests_properties(compare_parametric_refuses_a_folder_without_results PROPERTIES
+      PASS_REGULAR_EXPRESSION "^compare_parametric: no accuracy_synthetic.csv in [^\n]*tests/compare_parametric/abc\n$")
+  endif()
 endif()
 
 # benchmark_speed: the speed of the pipeline per phase, both policies,
