@@ -1,5 +1,6 @@
 // Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
-// an arc, a helix and a sine wave recover their type and parameters; a sharp
+// an arc, a helix and a sine wave recover their type and parameters; a short
+// polyline takes the jitter of its network; a sharp
 // corner splits a polyline into two lines, also near its end; a line running
 // tangentially into an arc is split into a line and an arc where the
 // curvature changes; junctions stay junctions (bitwise identical end points),
@@ -454,6 +455,65 @@ TEST(FitParametricCurvesTypes, JitterEstimateIsFreeOfTheCurvature)
   EXPECT_LT(on_circle, 0.1 * s);
   EXPECT_GT(chord, 0.6 * s);
   EXPECT_NEAR(found, 0.3 * s, 0.1 * s);
+}
+
+// A short polyline takes the jitter of the whole network (its own median of
+// a few distances says little): 12 vertices 4 s apart on a wave of amplitude
+// 4 s and period 30 s, jittered by 0.15 s.  Alone, its bends pass for
+// jitter, and lines and arcs about 1 s off the wave are accepted on every
+// draw; beside two long straight polylines of the same jitter (100 vertices
+// each), the network's estimate finds the bends and the wave is one spline
+// within 0.5 s of it on most draws.  The network's estimate is the jitter of
+// its vertices within a fifth, where a polyline of 12 vertices is off by
+// more on some draws.
+TEST(FitParametricCurvesTypes, ShortPolylineTakesTheJitterOfTheNetwork)
+{
+  namespace P = CGAL::Feature_curves::internal::parametric;
+  const Frame f = tilted_frame();
+  const double amplitude = 4 * s, period = 30 * s, h = 4 * s;
+  const int n = 12;
+  auto wave = [&](double x) { return Point_3(0, 0, 0) + x * f.e1 + amplitude * std::sin(2 * pi * x / period) * f.e2; };
+  auto distance_to_wave = [&](const Point_3& q) {
+    double best = infinity;
+    for (int i = 0; i <= 20000; ++i) best = std::min(best, distance(q, wave(h * (n - 1) * i / 20000.0)));
+    return best;
+  };
+  auto vertices = [](const Polyline& p) {
+    std::vector<P::V3> v;
+    for (const Point_3& x : p) v.push_back(P::to_eigen(x));
+    return v;
+  };
+  Polyline exact, line1, line2;
+  for (int i = 0; i < n; ++i) exact.push_back(wave(h * i));
+  for (int i = 0; i < 100; ++i) {
+    line1.push_back(Point_3(5, 0, 0) + (i * s) * f.n);
+    line2.push_back(Point_3(-5, 0, 0) + (i * s) * f.e1);
+  }
+  int close_alone = 0, close_shared = 0;
+  double own_low = infinity, own_high = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    SCOPED_TRACE(seed);
+    const Polyline p = noisy(exact, seed), a = noisy(line1, 100 + seed), b = noisy(line2, 200 + seed);
+    double alone = 0, shared = 0;
+    for (const Parametric_segment& g : fit({p}).segments) alone = std::max(alone, max_distance_of_samples(g, distance_to_wave));
+    for (const Parametric_segment& g : fit({p, a, b}).segments)
+      if (g.polyline == 0) shared = std::max(shared, max_distance_of_samples(g, distance_to_wave));
+    std::cout << "[ measured ] draw " << seed << ": the wave's segments within " << alone / s << " s of it alone, "
+              << shared / s << " s in the network\n";
+    close_alone += alone < 0.5 * s;
+    close_shared += shared < 0.5 * s;
+
+    const double own = P::polyline_jitter(vertices(p), false).parabola;
+    const double pooled = P::network_jitter({vertices(p), vertices(a), vertices(b)}, {0, 0, 0}).parabola;
+    own_low = std::min(own_low, own);
+    own_high = std::max(own_high, own);
+    EXPECT_NEAR(pooled, noise, 0.2 * noise);
+  }
+  std::cout << "[ measured ] within 0.5 s: " << close_alone << " of 8 draws alone, " << close_shared
+            << " in the network; the wave's own jitter estimate " << own_low / s << " to " << own_high / s
+            << " s (the jitter: 0.15 s)\n";
+  EXPECT_EQ(close_alone, 0);
+  EXPECT_GE(close_shared, 6);
 }
 
 // A noisy helix of 1.25 turns (radius 0.5 = 10 s, rising 1.18): neither a

@@ -330,7 +330,11 @@ struct Parametric_curve_network
      degrees of freedom for n vertices): the level is twice the root mean
      square distance that the jitter of the vertices alone gives, sqrt(2)
      sigma, with sigma estimated from the median distance of a vertex to the
-     chord of its two neighbours, and at least an eighth of the tolerance.  Then
+     chord of its two neighbours, and at least an eighth of the tolerance.  Both
+     estimates are the polyline's own when it has 20 vertices or more, and
+     otherwise those of the whole network (the medians over the vertices of
+     all its polylines): a median of a few distances says little, and a short
+     polyline of sparse vertices that bends took its bends for noise.  Then
      a piece that only a spline fits is split where its curvature changes, as
      where a straight crease runs tangentially into a fillet: into two to four
      parts, lines and arcs in turn, each fitting its type within the tolerance

@@ -975,7 +975,8 @@ inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
 // either).
 constexpr double noise_factor = 2.0;
 
-inline double vertex_jitter(const std::vector<V3>& p, bool cyclic)
+// The distance of each vertex to the chord of its two neighbours.
+inline std::vector<double> chord_distances(const std::vector<V3>& p, bool cyclic)
 {
   const std::size_t n = p.size();
   std::vector<double> d;
@@ -988,8 +989,15 @@ inline double vertex_jitter(const std::vector<V3>& p, bool cyclic)
     const V3 r = p[i] - a;
     d.push_back((r - r.dot(chord) / l2 * chord).norm());
   }
-  return d.size() >= 3 ? median(d) / 1.442 : 0.0;
+  return d;
 }
+
+inline double chord_jitter(const std::vector<double>& chord_distances)
+{
+  return chord_distances.size() >= 3 ? median(chord_distances) / 1.442 : 0.0;
+}
+
+inline double vertex_jitter(const std::vector<V3>& p, bool cyclic) { return chord_jitter(chord_distances(p, cyclic)); }
 
 inline double noise_level(double sigma, const Fitting_settings& s)
 {
@@ -1005,11 +1013,11 @@ inline double noise_level(double sigma, const Fitting_settings& s)
 // 2/3 (p[i-1] + p[i+1]) - 1/6 (p[i-2] + p[i+2]), its error of variance
 // 35/18 sigma^2 per coordinate, and the distance has a median of 1.642 sigma.
 // Fewer than 7 vertices: the chord estimate (vertex_jitter).
-inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic)
+inline std::vector<double> parabola_distances(const std::vector<V3>& p, bool cyclic)
 {
   const std::size_t n = p.size();
-  if (n < 7) return vertex_jitter(p, cyclic);
   std::vector<double> d;
+  if (n < 7) return d;
   for (std::size_t i = cyclic ? 0 : 2; i < (cyclic ? n : n - 2); ++i) {
     const V3* q[4] = {&p[(i + n - 2) % n], &p[(i + n - 1) % n], &p[(i + 1) % n], &p[(i + 2) % n]};
     const double before = -(p[i] - *q[1]).norm(), after = (*q[2] - p[i]).norm();
@@ -1027,7 +1035,58 @@ inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic)
     const V3 u = tangent.normalized(), r = p[i] - at;
     d.push_back((r - r.dot(u) * u).norm());
   }
-  return d.size() >= 3 ? median(d) / 1.642 : vertex_jitter(p, cyclic);
+  return d;
+}
+
+inline double parabola_jitter(const std::vector<double>& parabola_distances, double chord_jitter)
+{
+  return parabola_distances.size() >= 3 ? median(parabola_distances) / 1.642 : chord_jitter;
+}
+
+inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic)
+{
+  return parabola_jitter(parabola_distances(p, cyclic), vertex_jitter(p, cyclic));
+}
+
+// The jitter of a polyline as the fit uses it: the level of noise (from the
+// chord estimate) and the curvature-free deviation.  A median of a few
+// distances says little (a short polyline of sparse vertices that turns at
+// a junction took its bend for noise, and its spline got too few control
+// points), so a polyline of fewer than `own_jitter_vertices` vertices takes
+// the estimates of the whole network, the medians over the vertices of all
+// its polylines: the noise of the cloud, which they share.  Longer
+// polylines keep their own, for the noise of the detected curves varies
+// along a shape (the graded cylinder's).
+constexpr std::size_t own_jitter_vertices = 20;
+
+struct Polyline_jitter
+{
+  double chord = 0;    // vertex_jitter
+  double parabola = 0; // curvature_free_jitter
+};
+
+inline Polyline_jitter polyline_jitter(const std::vector<V3>& vertices, bool cyclic)
+{
+  Polyline_jitter j;
+  j.chord = vertex_jitter(vertices, cyclic);
+  j.parabola = parabola_jitter(parabola_distances(vertices, cyclic), j.chord);
+  return j;
+}
+
+// `polylines` without their closing vertex (a closed loop's last vertex not repeated).
+inline Polyline_jitter network_jitter(const std::vector<std::vector<V3>>& polylines, const std::vector<char>& cyclic)
+{
+  std::vector<double> chord, parabola;
+  for (std::size_t k = 0; k < polylines.size(); ++k) {
+    const std::vector<double> c = chord_distances(polylines[k], cyclic[k]);
+    const std::vector<double> q = parabola_distances(polylines[k], cyclic[k]);
+    chord.insert(chord.end(), c.begin(), c.end());
+    parabola.insert(parabola.end(), q.begin(), q.end());
+  }
+  Polyline_jitter j;
+  j.chord = chord_jitter(chord);
+  j.parabola = parabola_jitter(parabola, j.chord);
+  return j;
 }
 
 // ---------------------------------------------------------------------------
@@ -1764,12 +1823,21 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
     return result.junctions.size() - 1;
   };
 
+  std::vector<std::vector<V3>> vertices; // a closed loop's last vertex not repeated
+  std::vector<char> cyclic;
+  for (const std::vector<V3>& p : polylines) {
+    vertices.push_back(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p);
+    cyclic.push_back(closed(p));
+  }
+  const Polyline_jitter shared = network_jitter(vertices, cyclic);
+
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<V3>& p = polylines[k];
     Fitting_settings s = settings;
-    const std::vector<V3> vertices = closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p;
-    s.noise = noise_level(vertex_jitter(vertices, closed(p)), settings);
-    s.jitter = curvature_free_jitter(vertices, closed(p));
+    const Polyline_jitter jitter =
+        vertices[k].size() < own_jitter_vertices ? shared : polyline_jitter(vertices[k], cyclic[k]);
+    s.noise = noise_level(jitter.chord, settings);
+    s.jitter = jitter.parabola;
     std::vector<char> smooth;
     if (!closed(p)) {
       // A polyline that is one line or one arc has no corner worth the name.
