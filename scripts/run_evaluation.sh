@@ -2,7 +2,7 @@
 # The accuracy evaluation: installs what is missing (matplotlib for the plots),
 # builds evaluate_accuracy and the tool, runs the whole suite (every shape,
 # every noise level, every method, the ABC clouds when ../shared/data has
-# them), plots it and draws the curves of a few runs.  About 11 minutes on 2 cores.
+# them), plots it and draws the curves of a few runs.  8 to 11 minutes on 2 cores.
 #   scripts/run_evaluation.sh [evaluate_accuracy options...]
 # Output: benchmark/Feature_curves/results/accuracy/ (accuracy.md, CSV, PNG).
 set -euo pipefail

@@ -495,7 +495,8 @@ TEST(FitParametricCurvesTypes, ShortPolylineTakesTheJitterOfTheNetwork)
     SCOPED_TRACE(seed);
     const Polyline p = noisy(exact, seed), a = noisy(line1, 100 + seed), b = noisy(line2, 200 + seed);
     double alone = 0, shared = 0;
-    for (const Parametric_segment& g : fit({p}).segments) alone = std::max(alone, max_distance_of_samples(g, distance_to_wave));
+    for (const Parametric_segment& g : fit({p}).segments)
+      alone = std::max(alone, max_distance_of_samples(g, distance_to_wave));
     for (const Parametric_segment& g : fit({p, a, b}).segments)
       if (g.polyline == 0) shared = std::max(shared, max_distance_of_samples(g, distance_to_wave));
     std::cout << "[ measured ] draw " << seed << ": the wave's segments within " << alone / s << " s of it alone, "

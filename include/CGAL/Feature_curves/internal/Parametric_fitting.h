@@ -1012,7 +1012,8 @@ inline double noise_level(double sigma, const Fitting_settings& s)
 // jitter.  With evenly spaced vertices the prediction at the vertex is
 // 2/3 (p[i-1] + p[i+1]) - 1/6 (p[i-2] + p[i+2]), its error of variance
 // 35/18 sigma^2 per coordinate, and the distance has a median of 1.642 sigma.
-// Fewer than 7 vertices: the chord estimate (vertex_jitter).
+// Fewer than 7 vertices give no distance, and the chord estimate
+// (vertex_jitter) stands in.
 inline std::vector<double> parabola_distances(const std::vector<V3>& p, bool cyclic)
 {
   const std::size_t n = p.size();
