@@ -462,10 +462,10 @@ TEST(FitParametricCurvesTypes, JitterEstimateIsFreeOfTheCurvature)
 // 4 s and period 30 s, jittered by 0.15 s.  Alone, its bends pass for
 // jitter, and lines and arcs about 1 s off the wave are accepted on every
 // draw; beside two long straight polylines of the same jitter (100 vertices
-// each), the network's estimate finds the bends and the wave is one spline
-// within 0.5 s of it on most draws.  The network's estimate is the jitter of
-// its vertices within a fifth, where a polyline of 12 vertices is off by
-// more on some draws.
+// each), the network's estimate finds the bends, and the wave's segments lie
+// within 0.5 s of it on 6 draws of 8 at least (measured: one spline each).
+// The network's estimate is the jitter of its vertices within a fifth on
+// every draw; the wave's own reaches twice the jitter.
 TEST(FitParametricCurvesTypes, ShortPolylineTakesTheJitterOfTheNetwork)
 {
   namespace P = CGAL::Feature_curves::internal::parametric;
