@@ -505,7 +505,7 @@ TEST(FitParametricCurvesTypes, ShortPolylineTakesTheJitterOfTheNetwork)
     close_shared += shared < 0.5 * s;
 
     const double own = P::polyline_jitter(vertices(p), false).parabola;
-    const double pooled = P::network_jitter({vertices(p), vertices(a), vertices(b)}, {0, 0, 0}).parabola;
+    const double pooled = P::fitting_jitter({vertices(p), vertices(a), vertices(b)}, {0, 0, 0})[0].parabola;
     own_low = std::min(own_low, own);
     own_high = std::max(own_high, own);
     EXPECT_NEAR(pooled, noise, 0.2 * noise);

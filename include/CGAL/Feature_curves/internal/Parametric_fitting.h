@@ -992,12 +992,27 @@ inline std::vector<double> chord_distances(const std::vector<V3>& p, bool cyclic
   return d;
 }
 
-inline double chord_jitter(const std::vector<double>& chord_distances)
+// The two estimates of sigma from the distances to the chords and to the
+// parabolas (below); with fewer than three of the latter, the chord estimate
+// stands in for the one free of the curvature.
+struct Polyline_jitter
 {
-  return chord_distances.size() >= 3 ? median(chord_distances) / 1.442 : 0.0;
+  double chord = 0;
+  double parabola = 0;
+};
+
+inline Polyline_jitter jitter_from(const std::vector<double>& chord, const std::vector<double>& parabola)
+{
+  Polyline_jitter j;
+  j.chord = chord.size() >= 3 ? median(chord) / 1.442 : 0.0;
+  j.parabola = parabola.size() >= 3 ? median(parabola) / 1.642 : j.chord;
+  return j;
 }
 
-inline double vertex_jitter(const std::vector<V3>& p, bool cyclic) { return chord_jitter(chord_distances(p, cyclic)); }
+inline double vertex_jitter(const std::vector<V3>& p, bool cyclic)
+{
+  return jitter_from(chord_distances(p, cyclic), {}).chord;
+}
 
 inline double noise_level(double sigma, const Fitting_settings& s)
 {
@@ -1039,55 +1054,40 @@ inline std::vector<double> parabola_distances(const std::vector<V3>& p, bool cyc
   return d;
 }
 
-inline double parabola_jitter(const std::vector<double>& parabola_distances, double chord_jitter)
+inline Polyline_jitter polyline_jitter(const std::vector<V3>& p, bool cyclic)
 {
-  return parabola_distances.size() >= 3 ? median(parabola_distances) / 1.642 : chord_jitter;
+  return jitter_from(chord_distances(p, cyclic), parabola_distances(p, cyclic));
 }
 
-inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic)
-{
-  return parabola_jitter(parabola_distances(p, cyclic), vertex_jitter(p, cyclic));
-}
+inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic) { return polyline_jitter(p, cyclic).parabola; }
 
-// The jitter of a polyline as the fit uses it: the level of noise (from the
-// chord estimate) and the curvature-free deviation.  A median of a few
-// distances says little (a short polyline of sparse vertices that turns at
-// a junction took its bend for noise, and its spline got too few control
+// The jitter each polyline of a network is fitted with.  A median of a few
+// distances says little (a short polyline of sparse vertices that turns at a
+// junction took its bend for noise, and its spline got too few control
 // points), so a polyline of fewer than `own_jitter_vertices` vertices takes
-// the estimates of the whole network, the medians over the vertices of all
-// its polylines: the noise of the cloud, which they share.  Longer
+// the estimates of the whole network, from the distances at the vertices of
+// all its polylines: the noise of the cloud, which they share.  Longer
 // polylines keep their own, for the noise of the detected curves varies
-// along a shape (the graded cylinder's).
+// along a shape (the graded cylinder's).  A closed polyline (`cyclic`) comes
+// without its last vertex, which repeats the first.
 constexpr std::size_t own_jitter_vertices = 20;
 
-struct Polyline_jitter
+inline std::vector<Polyline_jitter> fitting_jitter(const std::vector<std::vector<V3>>& polylines,
+                                                   const std::vector<char>& cyclic)
 {
-  double chord = 0;    // vertex_jitter
-  double parabola = 0; // curvature_free_jitter
-};
-
-inline Polyline_jitter polyline_jitter(const std::vector<V3>& vertices, bool cyclic)
-{
-  Polyline_jitter j;
-  j.chord = vertex_jitter(vertices, cyclic);
-  j.parabola = parabola_jitter(parabola_distances(vertices, cyclic), j.chord);
-  return j;
-}
-
-// `polylines` without their closing vertex (a closed loop's last vertex not repeated).
-inline Polyline_jitter network_jitter(const std::vector<std::vector<V3>>& polylines, const std::vector<char>& cyclic)
-{
+  std::vector<Polyline_jitter> jitter;
   std::vector<double> chord, parabola;
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<double> c = chord_distances(polylines[k], cyclic[k]);
     const std::vector<double> q = parabola_distances(polylines[k], cyclic[k]);
+    jitter.push_back(jitter_from(c, q));
     chord.insert(chord.end(), c.begin(), c.end());
     parabola.insert(parabola.end(), q.begin(), q.end());
   }
-  Polyline_jitter j;
-  j.chord = chord_jitter(chord);
-  j.parabola = parabola_jitter(parabola, j.chord);
-  return j;
+  const Polyline_jitter shared = jitter_from(chord, parabola);
+  for (std::size_t k = 0; k < polylines.size(); ++k)
+    if (polylines[k].size() < own_jitter_vertices) jitter[k] = shared;
+  return jitter;
 }
 
 // ---------------------------------------------------------------------------
@@ -1824,21 +1824,22 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
     return result.junctions.size() - 1;
   };
 
-  std::vector<std::vector<V3>> vertices; // a closed loop's last vertex not repeated
-  std::vector<char> cyclic;
-  for (const std::vector<V3>& p : polylines) {
-    vertices.push_back(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p);
-    cyclic.push_back(closed(p));
+  std::vector<Polyline_jitter> jitter;
+  {
+    std::vector<std::vector<V3>> vertices; // a closed loop's last vertex not repeated
+    std::vector<char> cyclic;
+    for (const std::vector<V3>& p : polylines) {
+      vertices.push_back(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p);
+      cyclic.push_back(closed(p));
+    }
+    jitter = fitting_jitter(vertices, cyclic);
   }
-  const Polyline_jitter shared = network_jitter(vertices, cyclic);
 
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<V3>& p = polylines[k];
     Fitting_settings s = settings;
-    const Polyline_jitter jitter =
-        vertices[k].size() < own_jitter_vertices ? shared : polyline_jitter(vertices[k], cyclic[k]);
-    s.noise = noise_level(jitter.chord, settings);
-    s.jitter = jitter.parabola;
+    s.noise = noise_level(jitter[k].chord, settings);
+    s.jitter = jitter[k].parabola;
     std::vector<char> smooth;
     if (!closed(p)) {
       // A polyline that is one line or one arc has no corner worth the name.
