@@ -4,7 +4,8 @@
 // corner splits a polyline into two lines, also near its end; a line running
 // tangentially into an arc is split into a line and an arc where the
 // curvature changes; junctions stay junctions (bitwise identical end points),
-// and a line whose junctions are off it follows its vertices; a closed square
+// a line whose junctions are off it follows its vertices, and so does a
+// crease that bows between its junctions; a closed square
 // opens at its corners; the cube of
 // detect_feature_curves() gives 12 lines meeting in 8 corners; fandisk's
 // straight and circular creases are typed as lines and arcs; sampling back;
@@ -904,6 +905,50 @@ TEST(FitParametricCurvesJunctions, LineWhoseJunctionsAreOffFollowsItsVertices)
   }
   std::cout << "[ measured ] junctions off the line: samples within " << worst / s << " s of the crease\n";
   EXPECT_LT(worst, 0.6 * s);
+}
+
+// A crease that bows to one side between two junctions: 13 vertices 8.3 s
+// apart, jittered by 0.35 s, on y = h 6.75 t (1 - t)^2 (a bump of h = 1.6 s
+// at a third of its length).  A line through the middle of the bow is within
+// the floor of the test of lack of fit, but once its ends are at the
+// junctions it is the chord, off the bump by h; the moved line must pass the
+// test again, so the crease becomes the spline through the junctions that
+// follows the bow.  Two more creases, jittered alike, end at each junction,
+// which pins it.
+TEST(FitParametricCurvesJunctions, BowedCreaseBetweenJunctionsFollowsItsBow)
+{
+  const double h = 1.6 * s, length = 100 * s;
+  auto bow = [&](double x) {
+    const double t = x / length;
+    return h * 6.75 * t * (1 - t) * (1 - t);
+  };
+  const Point_3 j1(0, 0, 0), j2(length, 0, 0);
+  // Two creases end at each junction besides the bowed one (corners of degree 3).
+  const Polyline a1 = straight_polyline(Point_3(-40 * s, -60 * s, 0), j1, 5 * s);
+  const Polyline a2 = straight_polyline(Point_3(-40 * s, 40 * s, 30 * s), j1, 5 * s);
+  const Polyline b1 = straight_polyline(j2, Point_3(length + 40 * s, -60 * s, 0), 5 * s);
+  const Polyline b2 = straight_polyline(j2, Point_3(length + 40 * s, 40 * s, 30 * s), 5 * s);
+  double worst = 0;
+  for (unsigned seed = 40; seed < 48; ++seed) {
+    SCOPED_TRACE(seed);
+    Polyline crease;
+    for (int i = 0; i <= 12; ++i) crease.push_back(Point_3(i * length / 12, bow(i * length / 12), 0));
+    crease = noisy(crease, seed, 0.35 * s, true);
+    const Parametric_network net = fit({noisy(a1, seed + 100, 0.35 * s, true), noisy(a2, seed + 200, 0.35 * s, true),
+                                        crease, noisy(b1, seed + 300, 0.35 * s, true),
+                                        noisy(b2, seed + 400, 0.35 * s, true)});
+    ASSERT_EQ(net.size(), 5u);
+    ASSERT_EQ(net.junctions.size(), 2u);
+    const Parametric_segment& c = net.segments[2];
+    if (seed == 40) print_segment("bowed crease between junctions", c);
+    EXPECT_TRUE(bitwise_equal(c.source, net.junctions[c.source_junction]));
+    EXPECT_TRUE(bitwise_equal(c.target, net.junctions[c.target_junction]));
+    for (const Point_3& x : c.sample(0.25 * s))
+      if (x.x() > 15 * s && x.x() < 85 * s)
+        worst = std::max(worst, std::hypot(x.y() - bow(x.x()), x.z()));
+  }
+  std::cout << "[ measured ] bowed crease between junctions: samples within " << worst / s << " s of the bow\n";
+  EXPECT_LT(worst, 0.9 * s);
 }
 
 // A closed noisy square of side 1.5 (30 s): four lines, four junctions of

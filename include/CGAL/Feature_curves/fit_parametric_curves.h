@@ -370,8 +370,11 @@ struct Parametric_curve_network
      point.  A line or an arc that the move takes away from its vertices (the
      root mean square of their distances more than doubled, and above a
      quarter of the tolerance: a junction off its line, as where a crease was
-     detected twice side by side) becomes the spline through its new ends
-     nearest to the vertices, when that spline is nearer.  Moving the ends
+     detected twice side by side), or that no longer passes the test of lack
+     of fit of step 2 once moved (a line through the middle of a bowed crease
+     that becomes the chord between its junctions), becomes the spline
+     through its new ends nearest to the vertices, when that spline is
+     nearer.  Moving the ends
      can take a segment beyond the tolerance of its polyline, by a fraction
      of it (up to about 1.5 times the tolerance on the example models);
      `fitting_error` is measured after the move.

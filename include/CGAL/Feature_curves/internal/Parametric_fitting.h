@@ -731,13 +731,19 @@ inline double two_sided_error(const Primitive& c, const std::vector<V3>& p, cons
 constexpr double lack_of_fit_floor = 0.375;
 constexpr double lack_of_fit_z = 3.09; // the upper 0.1% point of the normal law
 
-inline bool explained_by_jitter(const Robust_fit& r, double parameters, const Fitting_settings& s)
+inline bool explained_by_jitter(double rms, double squares, std::size_t inliers, double parameters,
+                                const Fitting_settings& s)
 {
-  if (!(r.rms > lack_of_fit_floor * s.tolerance)) return true;
-  const double m = 2 * double(count(r.inlier)) - parameters;
+  if (!(rms > lack_of_fit_floor * s.tolerance)) return true;
+  const double m = 2 * double(inliers) - parameters;
   if (!(m >= 1)) return true;
   const double a = 2 / (9 * m), quantile = m * std::pow(1 - a + lack_of_fit_z * std::sqrt(a), 3);
-  return r.squares <= s.jitter * s.jitter * quantile;
+  return squares <= s.jitter * s.jitter * quantile;
+}
+
+inline bool explained_by_jitter(const Robust_fit& r, double parameters, const Fitting_settings& s)
+{
+  return explained_by_jitter(r.rms, r.squares, count(r.inlier), parameters, s);
 }
 
 inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted_segment& out)
@@ -1017,6 +1023,16 @@ inline double vertex_jitter(const std::vector<V3>& p, bool cyclic)
 inline double noise_level(double sigma, const Fitting_settings& s)
 {
   return std::max(noise_factor * std::sqrt(2.0) * sigma, 0.125 * s.tolerance);
+}
+
+// The settings of one polyline: the network's, with the noise level and the
+// jitter of that polyline (see fitting_jitter).
+inline Fitting_settings polyline_settings(const Fitting_settings& network, const Polyline_jitter& jitter)
+{
+  Fitting_settings s = network;
+  s.noise = noise_level(jitter.chord, network);
+  s.jitter = jitter.parabola;
+  return s;
 }
 
 // The jitter again, from the distance of each vertex to the parabola fitted
@@ -1612,11 +1628,17 @@ inline void place_ends(Fitted_segment& f, const V3& source, const V3& target, co
 // detector's junction vertex off the crease, or two junctions merged into
 // one) pivots or slides away from its vertices, which no longer tell where
 // it lies: on a noisy ABC cloud (00007043) a line 100 s long slid 2 s off
-// its crease to meet its junctions.  When the move makes the root mean square
-// distance of its inliers more than `moved_end_growth` times what it was and
-// more than `moved_end_floor` tolerances, the segment becomes the spline
-// through the new ends nearest to its vertices (its control points chosen as
-// in fit_spline_piece), when that spline is nearer to them.
+// its crease to meet its junctions.  And a line fitted to a bowed crease
+// passes through the middle of its bow, within the floor of the test of lack
+// of fit, but once its ends are at the junctions it is the chord of the bow,
+// off the middle vertices by the whole sagitta (fandisk at 0.6% noise: a
+// line 100 s long 1.2-2.8 s off six vertices that were within 1 s of the
+// crease).  So the moved segment must still pass the test of lack of fit of
+// the fitted ones (explained_by_jitter, with the jitter of its polyline), and
+// its root mean square distance must not grow more than `moved_end_growth`
+// times beyond `moved_end_floor` tolerances; otherwise the segment becomes
+// the spline through the new ends nearest to its vertices (its control
+// points chosen as in fit_spline_piece), when that spline is nearer to them.
 constexpr double moved_end_growth = 2.0;
 constexpr double moved_end_floor = 0.25;
 
@@ -1644,7 +1666,10 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
   const Primitive& c = f.primitive;
   if (c.source == c.target) return; // a full circle
   const double rms_after = rms_distance(c, f.points, f.inlier, s.spacing);
-  if (!(rms_after > moved_end_growth * rms_before && rms_after > moved_end_floor * s.tolerance)) return;
+  const std::size_t inliers = count(f.inlier);
+  const double parameters = c.kind == Kind::line ? 4 : 6;
+  const bool grown = rms_after > moved_end_growth * rms_before && rms_after > moved_end_floor * s.tolerance;
+  if (!grown && explained_by_jitter(rms_after, rms_after * rms_after * double(inliers), inliers, parameters, s)) return;
   std::vector<V3> through = f.points;
   through.front() = source;
   through.back() = target;
@@ -1837,9 +1862,7 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
 
   for (std::size_t k = 0; k < polylines.size(); ++k) {
     const std::vector<V3>& p = polylines[k];
-    Fitting_settings s = settings;
-    s.noise = noise_level(jitter[k].chord, settings);
-    s.jitter = jitter[k].parabola;
+    const Fitting_settings s = polyline_settings(settings, jitter[k]);
     std::vector<char> smooth;
     if (!closed(p)) {
       // A polyline that is one line or one arc has no corner worth the name.
@@ -1936,7 +1959,7 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
   for (Fitted_segment& f : result.segments) {
     const V3 source = f.source_junction != none ? result.junctions[f.source_junction] : f.primitive.source;
     const V3 target = f.target_junction != none ? result.junctions[f.target_junction] : f.primitive.target;
-    move_ends(f, source, target, settings);
+    move_ends(f, source, target, polyline_settings(settings, jitter[f.polyline]));
     // The error of the final segment, both ways: from the vertices (outliers
     // excepted) to it, and from it to the polyline of the vertices.
     const bool full_circle = f.primitive.kind == Kind::arc && f.primitive.source == f.primitive.target;
