@@ -5,12 +5,13 @@
 # about 10 s a draw on 2 cores), and tabulates the paired differences of F1
 # at 2 s with compare_parametric.py, the ABC models of results/accuracy too
 # when that evaluation holds them.
-#   scripts/run_draws.sh [DRAWS]      (default 5: draws 0 to 4)
+#   scripts/run_draws.sh [DRAWS]      (default 10: draws 0 to 9; five hid a loss
+#                                      that draws 5 to 9 showed)
 # Output: benchmark/Feature_curves/results/draws/ (parametric_vs_polylines.md,
 # and each draw's evaluation in draw_K/).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-draws="${1:-5}"
+draws="${1:-10}"
 [[ "$draws" =~ ^[1-9][0-9]*$ ]] || { echo "run_draws: DRAWS must be a positive integer, not '$draws'" >&2; exit 2; }
 results="$here/benchmark/Feature_curves/results"
 out="${FEATURE_CURVES_DRAWS_OUT:-$results/draws}"
