@@ -449,8 +449,9 @@ TEST(FitParametricCurvesTypes, JitterEstimateIsFreeOfTheCurvature)
     return v;
   };
   const std::vector<P::V3> exact = vertices(circle), jittered = vertices(noisy(circle, 7, 0.3 * s));
-  const double on_circle = P::curvature_free_jitter(exact, false), chord = P::vertex_jitter(exact, false);
-  const double found = P::curvature_free_jitter(jittered, false);
+  const P::Polyline_jitter on_circle_jitter = P::polyline_jitter(exact, false);
+  const double on_circle = on_circle_jitter.parabola, chord = on_circle_jitter.chord;
+  const double found = P::polyline_jitter(jittered, false).parabola;
   std::cout << "[ measured ] jitter of exact vertices on the circle: " << on_circle / s << " s (chord estimate "
             << chord / s << " s); of vertices jittered by 0.3 s: " << found / s << " s\n";
   EXPECT_LT(on_circle, 0.1 * s);
@@ -928,15 +929,14 @@ TEST(FitParametricCurvesJunctions, BowedCreaseBetweenJunctionsFollowsItsBow)
   const Polyline a2 = straight_polyline(Point_3(-40 * s, 40 * s, 30 * s), j1, 5 * s);
   const Polyline b1 = straight_polyline(j2, Point_3(length + 40 * s, -60 * s, 0), 5 * s);
   const Polyline b2 = straight_polyline(j2, Point_3(length + 40 * s, 40 * s, 30 * s), 5 * s);
+  Polyline exact;
+  for (int i = 0; i <= 12; ++i) exact.push_back(Point_3(i * length / 12, bow(i * length / 12), 0));
+  auto jittered = [](const Polyline& p, unsigned seed) { return noisy(p, seed, 0.35 * s, true); };
   double worst = 0;
   for (unsigned seed = 40; seed < 48; ++seed) {
     SCOPED_TRACE(seed);
-    Polyline crease;
-    for (int i = 0; i <= 12; ++i) crease.push_back(Point_3(i * length / 12, bow(i * length / 12), 0));
-    crease = noisy(crease, seed, 0.35 * s, true);
-    const Parametric_network net = fit({noisy(a1, seed + 100, 0.35 * s, true), noisy(a2, seed + 200, 0.35 * s, true),
-                                        crease, noisy(b1, seed + 300, 0.35 * s, true),
-                                        noisy(b2, seed + 400, 0.35 * s, true)});
+    const Parametric_network net = fit({jittered(a1, seed + 100), jittered(a2, seed + 200), jittered(exact, seed),
+                                        jittered(b1, seed + 300), jittered(b2, seed + 400)});
     ASSERT_EQ(net.size(), 5u);
     ASSERT_EQ(net.junctions.size(), 2u);
     const Parametric_segment& c = net.segments[2];

@@ -38,7 +38,7 @@ struct Fitting_settings
   // it follows the shape of the curve no better than its jitter allows.
   double noise = std::numeric_limits<double>::infinity();
   // The deviation per coordinate of that jitter, free of the curvature (see
-  // curvature_free_jitter), for the test of lack of fit (explained_by_jitter).
+  // parabola_distances), for the test of lack of fit (explained_by_jitter).
   double jitter = 0;
 };
 
@@ -973,8 +973,8 @@ inline Fitted_segment fit_piece(const Piece& piece, const Fitting_settings& s)
 // distance of a vertex to the chord of its two neighbours is Rayleigh
 // distributed (two coordinates across the chord, each of variance 1.5
 // sigma^2), of median 1.442 sigma, while the curvature adds only h^2 / (2 R)
-// for edges h and a radius R.  Sigma (vertex_jitter) is the median of those
-// distances over 1.442, and the distances to the right model then have a root
+// for edges h and a radius R.  Sigma (Polyline_jitter::chord) is the median
+// of those distances over 1.442, and the distances to the right model then have a root
 // mean square of sqrt(2) sigma: the level (noise_level) is `noise_factor`
 // times that, and at least an eighth of the tolerance (exact vertices have no
 // jitter, but the curves that they sample are not exactly of one type
@@ -1015,11 +1015,6 @@ inline Polyline_jitter jitter_from(const std::vector<double>& chord, const std::
   return j;
 }
 
-inline double vertex_jitter(const std::vector<V3>& p, bool cyclic)
-{
-  return jitter_from(chord_distances(p, cyclic), {}).chord;
-}
-
 inline double noise_level(double sigma, const Fitting_settings& s)
 {
   return std::max(noise_factor * std::sqrt(2.0) * sigma, 0.125 * s.tolerance);
@@ -1043,8 +1038,7 @@ inline Fitting_settings polyline_settings(const Fitting_settings& network, const
 // jitter.  With evenly spaced vertices the prediction at the vertex is
 // 2/3 (p[i-1] + p[i+1]) - 1/6 (p[i-2] + p[i+2]), its error of variance
 // 35/18 sigma^2 per coordinate, and the distance has a median of 1.642 sigma.
-// Fewer than 7 vertices give no distance, and the chord estimate
-// (vertex_jitter) stands in.
+// Fewer than 7 vertices give no distance, and the chord estimate stands in.
 inline std::vector<double> parabola_distances(const std::vector<V3>& p, bool cyclic)
 {
   const std::size_t n = p.size();
@@ -1070,12 +1064,11 @@ inline std::vector<double> parabola_distances(const std::vector<V3>& p, bool cyc
   return d;
 }
 
+// The two estimates of one polyline alone.
 inline Polyline_jitter polyline_jitter(const std::vector<V3>& p, bool cyclic)
 {
   return jitter_from(chord_distances(p, cyclic), parabola_distances(p, cyclic));
 }
-
-inline double curvature_free_jitter(const std::vector<V3>& p, bool cyclic) { return polyline_jitter(p, cyclic).parabola; }
 
 // The jitter each polyline of a network is fitted with.  A median of a few
 // distances says little (a short polyline of sparse vertices that turns at a
@@ -1642,14 +1635,15 @@ inline void place_ends(Fitted_segment& f, const V3& source, const V3& target, co
 constexpr double moved_end_growth = 2.0;
 constexpr double moved_end_floor = 0.25;
 
-inline double rms_distance(const Primitive& c, const std::vector<V3>& p, const std::vector<char>& inlier,
-                           double spacing)
+// The sum of the squared distances of the inliers to `c`.
+inline double squared_distances(const Primitive& c, const std::vector<V3>& p, const std::vector<char>& inlier,
+                                double spacing)
 {
   const double length = c.length();
   double squares = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (inlier[i]) squares += std::pow(c.distance(p[i], spacing, length), 2);
-  return std::sqrt(squares / double(std::max<std::size_t>(1, count(inlier))));
+  return squares;
 }
 
 // Moves the ends of a fitted segment to `source` and `target` (place_ends),
@@ -1661,15 +1655,15 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
     place_ends(f, source, target, s);
     return;
   }
-  const double rms_before = rms_distance(f.primitive, f.points, f.inlier, s.spacing);
+  const std::size_t inliers = count(f.inlier);
+  auto rms = [&](double squares) { return std::sqrt(squares / double(std::max<std::size_t>(1, inliers))); };
+  const double rms_before = rms(squared_distances(f.primitive, f.points, f.inlier, s.spacing));
   place_ends(f, source, target, s);
   const Primitive& c = f.primitive;
   if (c.source == c.target) return; // a full circle
-  const double rms_after = rms_distance(c, f.points, f.inlier, s.spacing);
-  const std::size_t inliers = count(f.inlier);
-  const double parameters = c.kind == Kind::line ? 4 : 6;
+  const double squares_after = squared_distances(c, f.points, f.inlier, s.spacing), rms_after = rms(squares_after);
   const bool grown = rms_after > moved_end_growth * rms_before && rms_after > moved_end_floor * s.tolerance;
-  if (!grown && explained_by_jitter(rms_after, rms_after * rms_after * double(inliers), inliers, parameters, s)) return;
+  if (!grown && explained_by_jitter(rms_after, squares_after, inliers, c.kind == Kind::line ? 4 : 6, s)) return;
   std::vector<V3> through = f.points;
   through.front() = source;
   through.back() = target;
@@ -1677,7 +1671,7 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
   spline.accepted = false;
   fit_spline_piece(through, s, spline); // fewer than four vertices: a chord, not taken
   if (spline.primitive.kind == Kind::spline &&
-      rms_distance(spline.primitive, f.points, f.inlier, s.spacing) < rms_after)
+      squared_distances(spline.primitive, f.points, f.inlier, s.spacing) < squares_after)
     f = std::move(spline);
 }
 
