@@ -1,7 +1,8 @@
 // Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
 // an arc, a helix and a sine wave recover their type and parameters; a short
 // polyline takes the jitter of its network; a sharp
-// corner splits a polyline into two lines, also near its end; a line running
+// corner splits a polyline into two lines, also near its end, and a spline's
+// end edge across a corner is split off; a line running
 // tangentially into an arc is split into a line and an arc where the
 // curvature changes; junctions stay junctions (bitwise identical end points),
 // a line whose junctions are off it follows its vertices, and so does a
@@ -676,6 +677,42 @@ TEST(FitParametricCurvesCorners, CornerNearTheEndOfASparsePolylineSplitsIt)
   EXPECT_LT(worst_junction, 0.5 * s);
   EXPECT_LT(worst_angle, 4.0);
   EXPECT_LT(worst_sample, 0.75 * s);
+}
+
+// A sparse wavy crease (a spline, vertices 4 s apart) whose last edge, 6 s
+// long, turns by 90 degrees out of its plane: the detector's polylines that
+// bridge their last edge to a junction across a corner.  The spline through
+// the whole polyline leaves out the vertex at the corner and swings wide of
+// it; the end edge is split off as a line, and the curve follows the
+// crease and its last edge.  Eight draws of noise of 0.15 s.
+TEST(FitParametricCurvesCorners, EndEdgeAcrossACornerIsSplitOff)
+{
+  Polyline exact;
+  for (int i = 0; i <= 20; ++i) {
+    const double x = i * 4 * s;
+    exact.emplace_back(x, 6 * s * std::sin(pi * x / (40 * s)), 0.0);
+  }
+  const Point_3 corner = exact.back();
+  exact.emplace_back(corner.x(), corner.y(), 6 * s);
+  auto to_truth = [&](const Point_3& x) { return distance_to_polyline(x, exact); };
+  double worst = 0, worst_corner = 0;
+  for (unsigned seed = 50; seed < 58; ++seed) {
+    SCOPED_TRACE(seed);
+    const Parametric_network net = fit({noisy(exact, seed)});
+    ASSERT_GE(net.size(), 2u);
+    for (const Parametric_segment& seg : net.segments) {
+      if (seed == 50) print_segment("end edge across a corner", seg);
+      worst = std::max(worst, max_distance_of_samples(seg, to_truth));
+    }
+    const Parametric_segment& last = net.segments.back();
+    EXPECT_EQ(last.type, Curve_type::LINE);
+    EXPECT_EQ(last.number_of_vertices, 2u);
+    worst_corner = std::max(worst_corner, distance(last.source, corner));
+  }
+  std::cout << "[ measured ] end edge across a corner: samples within " << worst / s
+            << " s of the crease, corner within " << worst_corner / s << " s\n";
+  EXPECT_LT(worst, 1.0 * s);
+  EXPECT_LT(worst_corner, 1.0 * s);
 }
 
 // A noisy line of length 1.5 (30 s) along e1 in a tilted plane, continued

@@ -355,8 +355,13 @@ struct Parametric_curve_network
      split is a junction, placed at the tangent point of the line and the arc
      (the foot of the perpendicular from the center, with its projection onto
      the circle) or of the two arcs, when that is within 4 tolerances of it.
+     Before that split, a spline that leaves out, as an outlier, the vertex
+     next to an end of its piece turns there: the end edge crosses a corner,
+     as where the detector's polyline bridges its last edge to a junction.
+     That edge becomes a piece of its own (a line) when the rest of the piece
+     fits within the tolerance without it, the two meeting at a junction.
   3. Polyline ends that are the identical point are one junction, and so is
-     each corner of step 1.  Each junction is then placed at the least-squares
+     each corner of step 1 and each end edge split off in step 2.  Each junction is then placed at the least-squares
      meeting point of its segments: the point nearest to their tangent lines
      where they come closest to it, each weighted by the inverse of
      e^2 + (tolerance / 4)^2, e its fitting error, and pulled weakly towards

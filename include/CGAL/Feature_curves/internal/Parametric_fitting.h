@@ -1678,6 +1678,39 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
 // ---------------------------------------------------------------------------
 // The pieces of a polyline.
 
+// A spline, anchored on the end vertices of its piece, that leaves out the
+// vertex next to one of them as an outlier turns there: the end edge of the
+// piece crosses a corner, as when the detector's polyline bridges its last
+// edge to a junction (fandisk at 0.1% noise: a crease turning by 90 degrees
+// one edge of 6 s before its junction, where the spline through both swung
+// 3.5 s wide of the vertices it left out).  That edge becomes a piece of its
+// own (a line, the two meeting at a junction), when the rest of the piece
+// fits within the tolerance without it.  `fitted(from, to)` fits the piece
+// between two vertices of the polyline of `n` vertices.
+template <class Fit>
+void split_end_edges(std::size_t n, bool cyclic, std::vector<std::size_t>& breaks, std::vector<char>& corner,
+                     std::vector<char>& fixed, Fit& fitted)
+{
+  for (std::size_t b = 0; b < (cyclic ? breaks.size() : breaks.size() - 1); ++b) {
+    const std::size_t from = breaks[b], to = breaks[(b + 1) % breaks.size()];
+    const Fitted_segment& piece = fitted(from, to);
+    const std::size_t m = piece.points.size();
+    if (piece.primitive.kind != Kind::spline || m < 6) continue; // the rest keeps 4 vertices
+    const bool front = !piece.inlier[1], back = !piece.inlier[m - 2];
+    const std::size_t first = front ? (from + 1) % n : from, last = back ? (to + n - 1) % n : to;
+    if ((!front && !back) || !fitted(first, last).accepted) continue;
+    std::ptrdiff_t at = std::ptrdiff_t(b) + 1;
+    for (const std::size_t split : {first, last}) {
+      if (split == from || split == to) continue;
+      breaks.insert(breaks.begin() + at, split);
+      corner.insert(corner.begin() + at, 0);
+      fixed.insert(fixed.begin() + at, 1);
+      ++at;
+      ++b;
+    }
+  }
+}
+
 // Fits the pieces of `p` between consecutive `breaks` (cyclically on a closed
 // loop, whose last vertex is then not repeated); then, while two pieces meet
 // at a break flagged in `corner` where the two together fit as one piece, and
@@ -1685,10 +1718,12 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
 // piece has a simpler type, that break is removed: a corner that noise
 // made.  Other breaks stay (the ends, the openings of a loop), and a loop
 // keeps two breaks at least.  `fixed` tells the breaks that are junctions
-// (all but free ends).  Last, a piece that only a spline fits is split where
-// its curvature changes (`curvature_splits`, the splits moved to the tangent
-// points by `refine_splits`), when every part then fits as a line or an arc;
-// those breaks are flagged in `smooth` (the segments meet tangentially there).
+// (all but free ends).  Then a spline's end edge across a corner becomes a
+// piece of its own (`split_end_edges`).  Last, a piece that only a spline
+// fits is split where its curvature changes (`curvature_splits`, the splits
+// moved to the tangent points by `refine_splits`), when every part then fits
+// as a line or an arc; those breaks are flagged in `smooth` (the segments
+// meet tangentially there).
 inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, bool cyclic,
                                                       std::vector<std::size_t>& breaks, std::vector<char>& corner,
                                                       std::vector<char>& fixed, std::vector<char>& smooth,
@@ -1743,6 +1778,7 @@ inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, 
       merged = true;
     }
   }
+  split_end_edges(p.size(), cyclic, breaks, corner, fixed, fitted);
   smooth.assign(breaks.size(), 0);
   for (std::size_t b = 0; b < (cyclic ? breaks.size() : breaks.size() - 1); ++b) {
     const std::size_t from = breaks[b], to = breaks[(b + 1) % breaks.size()];
