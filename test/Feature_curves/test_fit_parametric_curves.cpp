@@ -679,12 +679,12 @@ TEST(FitParametricCurvesCorners, CornerNearTheEndOfASparsePolylineSplitsIt)
   EXPECT_LT(worst_sample, 0.75 * s);
 }
 
-// A sparse wavy crease (a spline, vertices 4 s apart) whose last edge, 6 s
-// long, turns by 90 degrees out of its plane: the detector's polylines that
-// bridge their last edge to a junction across a corner.  The spline through
-// the whole polyline leaves out the vertex at the corner and swings wide of
-// it; the end edge is split off as a line, and the curve follows the
-// crease and its last edge.  Eight draws of noise of 0.15 s.
+// A sparse wavy crease (not one line or arc, vertices 4 s apart) whose last
+// edge, 6 s long, turns by 90 degrees out of its plane: the detector's
+// polylines that bridge their last edge to a junction across a corner.  The
+// spline through the whole polyline leaves out the vertex at the corner and
+// swings wide of it; the end edge is split off as a line, and the curves
+// follow the crease and its last edge.  Eight draws of noise of 0.15 s.
 TEST(FitParametricCurvesCorners, EndEdgeAcrossACornerIsSplitOff)
 {
   Polyline exact;

@@ -361,9 +361,10 @@ struct Parametric_curve_network
      That edge becomes a piece of its own (a line) when the rest of the piece
      fits within the tolerance without it, the two meeting at a junction.
   3. Polyline ends that are the identical point are one junction, and so is
-     each corner of step 1 and each end edge split off in step 2.  Each junction is then placed at the least-squares
-     meeting point of its segments: the point nearest to their tangent lines
-     where they come closest to it, each weighted by the inverse of
+     each corner of step 1 and each end edge split off in step 2.  Each
+     junction is then placed at the least-squares meeting point of its
+     segments: the point nearest to their tangent lines where they come
+     closest to it, each weighted by the inverse of
      e^2 + (tolerance / 4)^2, e its fitting error, and pulled weakly towards
      the former junction (which it keeps along segments that meet in line);
      a point further than the tolerance from the former junction is replaced
