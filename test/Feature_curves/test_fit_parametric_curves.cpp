@@ -1,8 +1,9 @@
 // Tests of fit_parametric_curves(): noisy samples of a line, a closed circle,
 // an arc, a helix and a sine wave recover their type and parameters; a short
 // polyline takes the jitter of its network; a sharp
-// corner splits a polyline into two lines, also near its end, and a spline's
-// end edge across a corner is split off; a line running
+// corner splits a polyline into two lines, also near its end, a corner found
+// one vertex early moves to the corner, and a spline's end edge across a
+// corner is split off; a line running
 // tangentially into an arc is split into a line and an arc where the
 // curvature changes; junctions stay junctions (bitwise identical end points),
 // a line whose junctions are off it follows its vertices, and so does a
@@ -680,12 +681,12 @@ TEST(FitParametricCurvesCorners, CornerNearTheEndOfASparsePolylineSplitsIt)
 }
 
 // A sparse wavy crease (not one line or arc, vertices 4 s apart) whose last
-// edge, 6 s long, turns by 90 degrees out of its plane: the detector's
-// polylines that bridge their last edge to a junction across a corner.  The
-// spline through the whole polyline leaves out the vertex at the corner and
-// swings wide of it; the end edge is split off as a line, and the curves
-// follow the crease and its last edge.  Eight draws of noise of 0.15 s.
-TEST(FitParametricCurvesCorners, EndEdgeAcrossACornerIsSplitOff)
+// edge, `leg` long, turns by 90 degrees out of its plane at `corner`: the
+// detector's polylines that bridge their last edge to a junction across a
+// corner.  Over eight draws of noise of 0.15 s, the last segment must be
+// that edge, a line of two vertices starting within 1 s of the corner, and
+// every segment within 1 s of the crease.
+void expect_last_edge_split_off(const char* name, double leg)
 {
   Polyline exact;
   for (int i = 0; i <= 20; ++i) {
@@ -693,26 +694,41 @@ TEST(FitParametricCurvesCorners, EndEdgeAcrossACornerIsSplitOff)
     exact.emplace_back(x, 6 * s * std::sin(pi * x / (40 * s)), 0.0);
   }
   const Point_3 corner = exact.back();
-  exact.emplace_back(corner.x(), corner.y(), 6 * s);
+  exact.emplace_back(corner.x(), corner.y(), leg);
   auto to_truth = [&](const Point_3& x) { return distance_to_polyline(x, exact); };
   double worst = 0, worst_corner = 0;
   for (unsigned seed = 50; seed < 58; ++seed) {
     SCOPED_TRACE(seed);
     const Parametric_network net = fit({noisy(exact, seed)});
     ASSERT_GE(net.size(), 2u);
-    for (const Parametric_segment& seg : net.segments) {
-      if (seed == 50) print_segment("end edge across a corner", seg);
-      worst = std::max(worst, max_distance_of_samples(seg, to_truth));
-    }
+    for (const Parametric_segment& seg : net.segments) worst = std::max(worst, max_distance_of_samples(seg, to_truth));
     const Parametric_segment& last = net.segments.back();
+    if (seed == 50) print_segment(name, last);
     EXPECT_EQ(last.type, Curve_type::LINE);
     EXPECT_EQ(last.number_of_vertices, 2u);
     worst_corner = std::max(worst_corner, distance(last.source, corner));
   }
-  std::cout << "[ measured ] end edge across a corner: samples within " << worst / s
-            << " s of the crease, corner within " << worst_corner / s << " s\n";
+  std::cout << "[ measured ] " << name << ": samples within " << worst / s << " s of the crease, corner within "
+            << worst_corner / s << " s\n";
   EXPECT_LT(worst, 1.0 * s);
   EXPECT_LT(worst_corner, 1.0 * s);
+}
+
+// A last edge of 6 s: the spline through the whole polyline leaves out the
+// vertex at the corner and swings 1.66 s wide of the crease; the end edge is
+// split off as a line.
+TEST(FitParametricCurvesCorners, EndEdgeAcrossACornerIsSplitOff)
+{
+  expect_last_edge_split_off("end edge across a corner", 6 * s);
+}
+
+// A last edge of 8 s (two edges of the crease): the window of the corner
+// search reaches over the last two edges and finds the corner one vertex
+// early, where the last three vertices would become their chord, 2.9 s off
+// the crease; the corner moves to the true one.
+TEST(FitParametricCurvesCorners, CornerFoundOneVertexEarlyMovesToTheCorner)
+{
+  expect_last_edge_split_off("corner one vertex early", 8 * s);
 }
 
 // A noisy line of length 1.5 (30 s) along e1 in a tilted plane, continued

@@ -285,7 +285,12 @@ struct Parametric_curve_network
      than twice their chord plus twice the tolerance) are skipped there.  Two
      pieces that fit as one are merged again when the segments fitted on
      either side (step 2) turn by less than `corner_angle` at their corner, or
-     when the one piece takes a simpler type: the corner was noise.
+     when the one piece takes a simpler type: the corner was noise.  A corner
+     left two edges from an end moves to the vertex between them when those
+     edges turn there by more than `corner_angle` and the piece on its other
+     side, extended to that vertex, still fits with a type as simple: the
+     window after the corner reached over both edges and found the turn one
+     vertex early.
   2. Each piece is fitted with a line, else a circular arc, else a clamped
      uniform cubic B-spline with 4, 5, 6, ... control points, the first and the
      last at the end vertices (least squares on chord-length parameters,

@@ -1678,6 +1678,40 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
 // ---------------------------------------------------------------------------
 // The pieces of a polyline.
 
+// Step 1 measures the turn at a vertex over a window on either side; two
+// edges from an end, the window after the vertex reaches over both edges, so
+// that where the polyline turns at its last vertex but one (its last edge
+// bridging to a junction across a corner) the corner is found one vertex
+// early, and the end piece, three vertices across the corner, becomes their
+// chord (2.8 s off a crease whose last edge of 8 s turns by 90 degrees).
+// Such a corner moves to the middle vertex of the end piece when the two
+// edges turn there by more than the corner angle and the piece on its other
+// side, extended to that vertex, still fits, with a type as simple.
+template <class Fit>
+void move_corners_to_end_edges(const std::vector<V3>& p, std::vector<std::size_t>& breaks,
+                               const std::vector<char>& corner, const Fitting_settings& s, Fit& fitted)
+{
+  const std::size_t nb = breaks.size();
+  if (nb < 3) return;
+  auto turns_at = [&](std::size_t i) {
+    const V3 u = p[i] - p[i - 1], v = p[i + 1] - p[i];
+    return u.norm() > 0 && v.norm() > 0 && u.normalized().dot(v.normalized()) < s.corner_cosine;
+  };
+  // Moves break b to vertex `to` when the piece between it and break `other` still fits.
+  auto move = [&](std::size_t b, std::size_t to, std::size_t other) {
+    if (!corner[b] || !turns_at(to)) return false;
+    auto piece = [&](std::size_t x) -> const Fitted_segment& {
+      return x < other ? fitted(x, breaks[other]) : fitted(breaks[other], x);
+    };
+    const Fitted_segment &now = piece(breaks[b]), &moved = piece(to);
+    if (!moved.accepted || int(moved.primitive.kind) > int(now.primitive.kind)) return false;
+    breaks[b] = to;
+    return true;
+  };
+  const bool back = breaks[nb - 1] - breaks[nb - 2] == 2 && move(nb - 2, breaks[nb - 2] + 1, nb - 3);
+  if (breaks[1] - breaks[0] == 2 && !(back && nb == 3)) move(1, breaks[1] - 1, 2);
+}
+
 // A spline, anchored on the end vertices of its piece, that leaves out the
 // vertex next to one of them as an outlier turns there: the end edge of the
 // piece crosses a corner, as when the detector's polyline bridges its last
@@ -1718,12 +1752,13 @@ void split_end_edges(std::size_t n, bool cyclic, std::vector<std::size_t>& break
 // piece has a simpler type, that break is removed: a corner that noise
 // made.  Other breaks stay (the ends, the openings of a loop), and a loop
 // keeps two breaks at least.  `fixed` tells the breaks that are junctions
-// (all but free ends).  Then a spline's end edge across a corner becomes a
-// piece of its own (`split_end_edges`).  Last, a piece that only a spline
-// fits is split where its curvature changes (`curvature_splits`, the splits
-// moved to the tangent points by `refine_splits`), when every part then fits
-// as a line or an arc; those breaks are flagged in `smooth` (the segments
-// meet tangentially there).
+// (all but free ends).  Then a corner found two edges from an end may move
+// to the vertex next to it (`move_corners_to_end_edges`), and a spline's end
+// edge across a corner becomes a piece of its own (`split_end_edges`).
+// Last, a piece that only a spline fits is split where its curvature changes
+// (`curvature_splits`, the splits moved to the tangent points by
+// `refine_splits`), when every part then fits as a line or an arc; those
+// breaks are flagged in `smooth` (the segments meet tangentially there).
 inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, bool cyclic,
                                                       std::vector<std::size_t>& breaks, std::vector<char>& corner,
                                                       std::vector<char>& fixed, std::vector<char>& smooth,
@@ -1778,6 +1813,7 @@ inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, 
       merged = true;
     }
   }
+  if (!cyclic) move_corners_to_end_edges(p, breaks, corner, s, fitted);
   split_end_edges(p.size(), cyclic, breaks, corner, fixed, fitted);
   smooth.assign(breaks.size(), 0);
   for (std::size_t b = 0; b < (cyclic ? breaks.size() : breaks.size() - 1); ++b) {
