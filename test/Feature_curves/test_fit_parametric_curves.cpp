@@ -683,9 +683,10 @@ TEST(FitParametricCurvesCorners, CornerNearTheEndOfASparsePolylineSplitsIt)
 // A sparse wavy crease (not one line or arc, vertices 4 s apart) whose last
 // edge, `leg` long, turns by 90 degrees out of its plane at `corner`: the
 // detector's polylines that bridge their last edge to a junction across a
-// corner.  Over eight draws of noise of 0.15 s, the last segment must be
-// that edge, a line of two vertices starting within 1 s of the corner, and
-// every segment within 1 s of the crease.
+// corner.  Over eight draws of noise of 0.15 s, each fitted as it is and
+// reversed (the edge first), the segment at that end must be that edge, a
+// line of two vertices ending within 1 s of the corner, and every segment
+// within 1 s of the crease.
 void expect_last_edge_split_off(const char* name, double leg)
 {
   Polyline exact;
@@ -697,17 +698,21 @@ void expect_last_edge_split_off(const char* name, double leg)
   exact.emplace_back(corner.x(), corner.y(), leg);
   auto to_truth = [&](const Point_3& x) { return distance_to_polyline(x, exact); };
   double worst = 0, worst_corner = 0;
-  for (unsigned seed = 50; seed < 58; ++seed) {
-    SCOPED_TRACE(seed);
-    const Parametric_network net = fit({noisy(exact, seed)});
-    ASSERT_GE(net.size(), 2u);
-    for (const Parametric_segment& seg : net.segments) worst = std::max(worst, max_distance_of_samples(seg, to_truth));
-    const Parametric_segment& last = net.segments.back();
-    if (seed == 50) print_segment(name, last);
-    EXPECT_EQ(last.type, Curve_type::LINE);
-    EXPECT_EQ(last.number_of_vertices, 2u);
-    worst_corner = std::max(worst_corner, distance(last.source, corner));
-  }
+  for (unsigned seed = 50; seed < 58; ++seed)
+    for (const bool reversed : {false, true}) {
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << (reversed ? ", reversed" : ""));
+      Polyline p = noisy(exact, seed);
+      if (reversed) std::reverse(p.begin(), p.end());
+      const Parametric_network net = fit({p});
+      ASSERT_GE(net.size(), 2u);
+      for (const Parametric_segment& seg : net.segments)
+        worst = std::max(worst, max_distance_of_samples(seg, to_truth));
+      const Parametric_segment& edge = reversed ? net.segments.front() : net.segments.back();
+      if (seed == 50 && !reversed) print_segment(name, edge);
+      EXPECT_EQ(edge.type, Curve_type::LINE);
+      EXPECT_EQ(edge.number_of_vertices, 2u);
+      worst_corner = std::max(worst_corner, distance(reversed ? edge.target : edge.source, corner));
+    }
   std::cout << "[ measured ] " << name << ": samples within " << worst / s << " s of the crease, corner within "
             << worst_corner / s << " s\n";
   EXPECT_LT(worst, 1.0 * s);

@@ -1700,9 +1700,8 @@ void move_corners_to_end_edges(const std::vector<V3>& p, std::vector<std::size_t
   // Moves break b to vertex `to` when the piece between it and break `other` still fits.
   auto move = [&](std::size_t b, std::size_t to, std::size_t other) {
     if (!corner[b] || !turns_at(to)) return false;
-    auto piece = [&](std::size_t x) -> const Fitted_segment& {
-      return x < other ? fitted(x, breaks[other]) : fitted(breaks[other], x);
-    };
+    const std::size_t end = breaks[other];
+    auto piece = [&](std::size_t x) -> const Fitted_segment& { return x < end ? fitted(x, end) : fitted(end, x); };
     const Fitted_segment &now = piece(breaks[b]), &moved = piece(to);
     if (!moved.accepted || int(moved.primitive.kind) > int(now.primitive.kind)) return false;
     breaks[b] = to;
