@@ -1683,7 +1683,7 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
 // that where the polyline turns at its last vertex but one (its last edge
 // bridging to a junction across a corner) the corner is found one vertex
 // early, and the end piece, three vertices across the corner, becomes their
-// chord (2.8 s off a crease whose last edge of 8 s turns by 90 degrees).
+// chord (2.9 s off a crease whose last edge of 8 s turns by 90 degrees).
 // Such a corner moves to the middle vertex of the end piece when the two
 // edges turn there by more than the corner angle and the piece on its other
 // side, extended to that vertex, still fits, with a type as simple.
