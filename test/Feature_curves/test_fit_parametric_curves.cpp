@@ -989,12 +989,12 @@ TEST(FitParametricCurvesJunctions, BowedCreaseBetweenJunctionsFollowsItsBow)
   const Polyline b2 = straight_polyline(j2, Point_3(length + 40 * s, 40 * s, 30 * s), 5 * s);
   Polyline exact;
   for (int i = 0; i <= 12; ++i) exact.push_back(Point_3(i * length / 12, bow(i * length / 12), 0));
-  auto jittered = [](const Polyline& p, unsigned seed) { return noisy(p, seed, 0.35 * s, true); };
+  auto jitter = [](const Polyline& p, unsigned seed) { return noisy(p, seed, 0.35 * s, true); };
   double worst = 0;
   for (unsigned seed = 40; seed < 48; ++seed) {
     SCOPED_TRACE(seed);
-    const Parametric_network net = fit({jittered(a1, seed + 100), jittered(a2, seed + 200), jittered(exact, seed),
-                                        jittered(b1, seed + 300), jittered(b2, seed + 400)});
+    const Parametric_network net = fit({jitter(a1, seed + 100), jitter(a2, seed + 200), jitter(exact, seed),
+                                        jitter(b1, seed + 300), jitter(b2, seed + 400)});
     ASSERT_EQ(net.size(), 5u);
     ASSERT_EQ(net.junctions.size(), 2u);
     const Parametric_segment& c = net.segments[2];

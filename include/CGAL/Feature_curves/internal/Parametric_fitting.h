@@ -1678,6 +1678,13 @@ inline void move_ends(Fitted_segment& f, const V3& source, const V3& target, con
 // ---------------------------------------------------------------------------
 // The pieces of a polyline.
 
+// Whether the direction turns by more than the corner angle from `before` to
+// `after` (neither of them zero).
+inline bool turns_by_corner_angle(const V3& before, const V3& after, const Fitting_settings& s)
+{
+  return before.norm() > 0 && after.norm() > 0 && before.normalized().dot(after.normalized()) < s.corner_cosine;
+}
+
 // Step 1 measures the turn at a vertex over a window on either side; two
 // edges from an end, the window after the vertex reaches over both edges, so
 // that where the polyline turns at its last vertex but one (its last edge
@@ -1693,22 +1700,20 @@ void move_corners_to_end_edges(const std::vector<V3>& p, std::vector<std::size_t
 {
   const std::size_t nb = breaks.size();
   if (nb < 3) return;
-  auto turns_at = [&](std::size_t i) {
-    const V3 u = p[i] - p[i - 1], v = p[i + 1] - p[i];
-    return u.norm() > 0 && v.norm() > 0 && u.normalized().dot(v.normalized()) < s.corner_cosine;
+  auto turns_at = [&](std::size_t i) { return turns_by_corner_angle(p[i] - p[i - 1], p[i + 1] - p[i], s); };
+  auto still_fits = [](const Fitted_segment& extended, const Fitted_segment& now) {
+    return extended.accepted && int(extended.primitive.kind) <= int(now.primitive.kind);
   };
-  // Moves break b to vertex `to` when the piece between it and break `other` still fits.
-  auto move = [&](std::size_t b, std::size_t to, std::size_t other) {
-    if (!corner[b] || !turns_at(to)) return false;
-    const std::size_t end = breaks[other];
-    auto piece = [&](std::size_t x) -> const Fitted_segment& { return x < end ? fitted(x, end) : fitted(end, x); };
-    const Fitted_segment &now = piece(breaks[b]), &moved = piece(to);
-    if (!moved.accepted || int(moved.primitive.kind) > int(now.primitive.kind)) return false;
-    breaks[b] = to;
-    return true;
-  };
-  const bool back = breaks[nb - 1] - breaks[nb - 2] == 2 && move(nb - 2, breaks[nb - 2] + 1, nb - 3);
-  if (breaks[1] - breaks[0] == 2 && !(back && nb == 3)) move(1, breaks[1] - 1, 2);
+  bool moved_back = false;
+  if (corner[nb - 2] && breaks[nb - 1] - breaks[nb - 2] == 2) {
+    const std::size_t to = breaks[nb - 2] + 1, other = breaks[nb - 3];
+    moved_back = turns_at(to) && still_fits(fitted(other, to), fitted(other, breaks[nb - 2]));
+    if (moved_back) breaks[nb - 2] = to;
+  }
+  if (corner[1] && breaks[1] - breaks[0] == 2 && !(moved_back && nb == 3)) {
+    const std::size_t to = breaks[1] - 1, other = breaks[2];
+    if (turns_at(to) && still_fits(fitted(to, other), fitted(breaks[1], other))) breaks[1] = to;
+  }
 }
 
 // A spline, anchored on the end vertices of its piece, that leaves out the
@@ -1802,8 +1807,7 @@ inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, 
       // Merged when the segments on either side do not turn by the corner
       // angle, or when the two pieces together take a simpler type than one
       // of them (a corner at a stray vertex, which the pieces had to reach).
-      const V3 dl = left.primitive.derivative(1), dr = right.primitive.derivative(0);
-      const bool turns = dl.norm() > 0 && dr.norm() > 0 && dl.normalized().dot(dr.normalized()) < s.corner_cosine;
+      const bool turns = turns_by_corner_angle(left.primitive.derivative(1), right.primitive.derivative(0), s);
       const bool simpler = int(both.primitive.kind) < std::max(int(left.primitive.kind), int(right.primitive.kind));
       if (turns && !simpler) continue;
       breaks.erase(breaks.begin() + std::ptrdiff_t(b));
