@@ -1009,6 +1009,50 @@ TEST(FitParametricCurvesJunctions, BowedCreaseBetweenJunctionsFollowsItsBow)
   EXPECT_LT(worst, 0.9 * s);
 }
 
+// A T-junction that the detector put 5.3 s along the through crease (the
+// T-sphere at 0.3% noise, draw 8): on a sphere of radius 73 s, the meridian
+// in the plane y = 0 meets the equator at (R, 0, 0), but its polyline starts
+// at the equator's vertex J, 5.3 s off the meridian's plane, and its first
+// edge bridges 14.7 s to the meridian; then vertices 7 s apart, jittered by
+// 0.35 s.  Fitted with J, the meridian's segment leans towards J (an arc
+// tilts its plane until it passes near J, which then hides from the
+// outlier test) and lies up to 2 s off the meridian beyond that first edge
+// (8 draws).  Left out of the first fit, J is seen for what it is, and the
+// segment stays within 1.1 s of the meridian there.
+TEST(FitParametricCurvesJunctions, JunctionVertexOffTheCreaseDoesNotTiltItsArc)
+{
+  const double R = 73 * s, u = 5.3 * s / R;
+  const Point_3 J(R * std::cos(u), R * std::sin(u), 0);
+  auto meridian_at = [&](double t) { return Point_3(R * std::cos(t), 0, R * std::sin(t)); };
+  auto equator_at = [&](double t) { return Point_3(R * std::cos(t), R * std::sin(t), 0); };
+  Polyline meridian{J}, east{J}, west{J};
+  for (double l = 14.7 * s; l < 95 * s; l += 7 * s) meridian.push_back(meridian_at(l / R));
+  for (double l = 7 * s; l < 95 * s; l += 7 * s) {
+    east.push_back(equator_at(u + l / R));
+    west.push_back(equator_at(u - l / R));
+  }
+  // The distance to the meridian's circle.
+  auto off_meridian = [&](const Point_3& x) { return std::hypot(std::hypot(x.x(), x.z()) - R, x.y()); };
+  double worst = 0;
+  for (unsigned seed = 60; seed < 68; ++seed) {
+    SCOPED_TRACE(seed);
+    const Parametric_network net = fit({noisy(meridian, seed, 0.35 * s, true), noisy(east, seed + 100, 0.35 * s, true),
+                                        noisy(west, seed + 200, 0.35 * s, true)});
+    std::size_t pieces = 0;
+    for (const Parametric_segment& c : net.segments) {
+      if (c.polyline != 0) continue;
+      ++pieces;
+      if (seed == 60) print_segment("meridian from a junction off it", c);
+      for (const Point_3& x : c.sample(0.25 * s))
+        if (distance(x, J) > 15 * s) worst = std::max(worst, off_meridian(x));
+    }
+    ASSERT_GE(pieces, 1u);
+  }
+  std::cout << "[ measured ] meridian from a junction 5.3 s off it: beyond its first edge, within " << worst / s
+            << " s of the meridian\n";
+  EXPECT_LT(worst, 1.5 * s);
+}
+
 // A closed noisy square of side 1.5 (30 s): four lines, four junctions of
 // degree 2 at the corners (within 0.5 s), bitwise shared.
 TEST(FitParametricCurvesCorners, ClosedSquareOpensAtItsFourCorners)

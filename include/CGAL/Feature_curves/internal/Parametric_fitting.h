@@ -599,6 +599,19 @@ struct Spline_model
 // the end points (a spline) always uses them.  An end point that will be
 // moved to a junction (`fixed_front`, `fixed_back`) is never an outlier: the
 // segment is to reach it.
+//
+// But a junction of the input network is the detector's estimate, and it
+// can lie off the creases that meet there (on a clean ABC cloud, 12 of the
+// 22 junctions of 00007043 lie 1.5-2.5 s off the corners, while the
+// polylines' second vertices lie within 0.6 s of the creases).  At the end
+// of a line or an arc such a vertex has the longest lever: it tilts the fit
+// until the fit passes near it, and so hides from the test that would
+// leave it out (on the T-sphere at 0.3% noise, a junction vertex 5.4 s off
+// the meridian, that the meridian's arc passed within 1 s of, dragging the
+// arc 2.5-4 s off over 10 s).  So an end of a line or an arc flagged in
+// `open_front`, `open_back` starts out of the least squares, once at least
+// four points remain, and comes back only when the fit without it passes
+// within the same threshold of it as any other point.
 
 struct Robust_fit
 {
@@ -613,11 +626,15 @@ struct Robust_fit
 
 template <class Model>
 Robust_fit robust_fit(Model& model, const std::vector<V3>& p, double tolerance, bool cyclic, bool fixed_front = false,
-                      bool fixed_back = false)
+                      bool fixed_back = false, bool open_front = false, bool open_back = false)
 {
   Robust_fit result;
   const std::size_t n = p.size();
   std::vector<char> used(n, 1), next(n, 1);
+  if (!Model::anchors_ends && n >= 5) {
+    used.front() = open_front ? 0 : 1;
+    used.back() = open_back ? 0 : 1;
+  }
   std::vector<double> residuals;
   for (int it = 0; it < robust_iterations; ++it) {
     if (!model.fit(p, used, residuals)) return result;
@@ -662,6 +679,7 @@ struct Piece
 {
   std::vector<V3> points;
   bool fixed_source = false, fixed_target = false; // ends that will move to a junction
+  bool open_source = false, open_target = false;   // ends at a junction of the input (see robust_fit)
   std::size_t polyline = 0;
   std::size_t source_junction = none, target_junction = none;
 };
@@ -750,7 +768,8 @@ inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted
 {
   const std::vector<V3>& p = piece.points;
   Line_model line;
-  Robust_fit r = robust_fit(line, p, s.tolerance, false, piece.fixed_source, piece.fixed_target);
+  Robust_fit r = robust_fit(line, p, s.tolerance, false, piece.fixed_source, piece.fixed_target, piece.open_source,
+                            piece.open_target);
   if (!r.accepted || !explained_by_jitter(r, 4, s)) return false;
   Primitive c;
   c.kind = Kind::line;
@@ -773,7 +792,8 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
 {
   const std::vector<V3>& p = piece.points;
   Circle_model circle;
-  Robust_fit r = robust_fit(circle, p, s.tolerance, closed, piece.fixed_source, piece.fixed_target);
+  Robust_fit r = robust_fit(circle, p, s.tolerance, closed, piece.fixed_source, piece.fixed_target, piece.open_source,
+                            piece.open_target);
   if (!r.accepted || !explained_by_jitter(r, 6, s)) return false;
   double sweep = circle.sweep(p, r.inlier, closed);
   if (sweep < 0) {
@@ -1790,6 +1810,9 @@ inline std::vector<Fitted_segment> fit_between_breaks(const std::vector<V3>& p, 
       piece.points = piece_points(from, to);
       piece.fixed_source = is_fixed(from);
       piece.fixed_target = is_fixed(to);
+      // The polyline's own ends, not the corners found along it.
+      piece.open_source = !cyclic && from == 0 && piece.fixed_source;
+      piece.open_target = !cyclic && to + 1 == p.size() && piece.fixed_target;
       it = cache.emplace(std::make_pair(from, to), fit_piece(piece, s)).first;
     }
     return it->second;
