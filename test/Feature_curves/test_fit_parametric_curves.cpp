@@ -85,6 +85,9 @@ Polyline noisy(Polyline p, unsigned seed, double sigma = noise, bool keep_ends =
   return p;
 }
 
+// The junction tests' vertices: noise of 0.35 s, the ends (the junctions) kept.
+Polyline noisy_inside(const Polyline& p, unsigned seed) { return noisy(p, seed, 0.35 * s, true); }
+
 // Every coordinate of p multiplied by 1 + e u, u uniform in [-1, 1] (fixed seed).
 Polyline jittered(Polyline p, double e, unsigned seed)
 {
@@ -989,12 +992,12 @@ TEST(FitParametricCurvesJunctions, BowedCreaseBetweenJunctionsFollowsItsBow)
   const Polyline b2 = straight_polyline(j2, Point_3(length + 40 * s, 40 * s, 30 * s), 5 * s);
   Polyline exact;
   for (int i = 0; i <= 12; ++i) exact.push_back(Point_3(i * length / 12, bow(i * length / 12), 0));
-  auto jitter = [](const Polyline& p, unsigned seed) { return noisy(p, seed, 0.35 * s, true); };
   double worst = 0;
   for (unsigned seed = 40; seed < 48; ++seed) {
     SCOPED_TRACE(seed);
-    const Parametric_network net = fit({jitter(a1, seed + 100), jitter(a2, seed + 200), jitter(exact, seed),
-                                        jitter(b1, seed + 300), jitter(b2, seed + 400)});
+    const Parametric_network net = fit({noisy_inside(a1, seed + 100), noisy_inside(a2, seed + 200),
+                                        noisy_inside(exact, seed), noisy_inside(b1, seed + 300),
+                                        noisy_inside(b2, seed + 400)});
     ASSERT_EQ(net.size(), 5u);
     ASSERT_EQ(net.junctions.size(), 2u);
     const Parametric_segment& c = net.segments[2];
@@ -1036,8 +1039,8 @@ TEST(FitParametricCurvesJunctions, JunctionVertexOffTheCreaseDoesNotTiltItsArc)
   double worst = 0;
   for (unsigned seed = 60; seed < 68; ++seed) {
     SCOPED_TRACE(seed);
-    const Parametric_network net = fit({noisy(meridian, seed, 0.35 * s, true), noisy(east, seed + 100, 0.35 * s, true),
-                                        noisy(west, seed + 200, 0.35 * s, true)});
+    const Parametric_network net =
+      fit({noisy_inside(meridian, seed), noisy_inside(east, seed + 100), noisy_inside(west, seed + 200)});
     std::size_t pieces = 0;
     for (const Parametric_segment& c : net.segments) {
       if (c.polyline != 0) continue;

@@ -313,13 +313,13 @@ struct Parametric_curve_network
      detector's estimates, often off the creases that meet there, and at the
      end of a line or an arc such a vertex tilts the fit until the fit passes
      near it: so a polyline's end vertex at a junction (not a corner found
-     along it) starts out of the least squares of lines and arcs, once four
-     vertices remain, and comes back only when the fit without it passes
-     as near to it as to be used (three median distances).  Lines and planes
-     come from principal component analysis; a circle from the algebraic fit
-     of Kasa in the plane of the points, followed by Gauss-Newton steps on the
-     geometric distance.  A closed
-     polyline that nothing else ends on becomes a full circle when it is one;
+     along it) starts out of the least squares of lines and arcs on pieces
+     of five vertices or more, and comes back only when the fit without it
+     passes as near to it as to be used (three median distances).  Lines and
+     planes come from principal component analysis; a circle from the
+     algebraic fit of Kasa in the plane of the points, followed by
+     Gauss-Newton steps on the geometric distance.  A closed polyline that
+     nothing else ends on becomes a full circle when it is one;
      otherwise it is opened at its corners (or at its first vertex and the
      vertex farthest from it) and fitted as open pieces.  When no spline with up
      to `maximum_control_points` control points (nor more than the vertices)

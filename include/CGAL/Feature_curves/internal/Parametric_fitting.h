@@ -609,9 +609,9 @@ struct Spline_model
 // leave it out (on the T-sphere at 0.3% noise, a junction vertex 5.4 s off
 // the meridian, that the meridian's arc passed within 1 s of, dragging the
 // arc 2.5-4 s off over 10 s).  So an end of a line or an arc flagged in
-// `open_front`, `open_back` starts out of the least squares, once at least
-// four points remain, and comes back only when the fit without it passes
-// within the same threshold of it as any other point.
+// `open_front`, `open_back` starts out of the least squares, on five points
+// or more, and comes back only when the fit without it passes within the
+// same threshold of it as any other point.
 
 struct Robust_fit
 {
@@ -632,8 +632,8 @@ Robust_fit robust_fit(Model& model, const std::vector<V3>& p, double tolerance, 
   const std::size_t n = p.size();
   std::vector<char> used(n, 1), next(n, 1);
   if (!Model::anchors_ends && n >= 5) {
-    used.front() = open_front ? 0 : 1;
-    used.back() = open_back ? 0 : 1;
+    used.front() = !open_front;
+    used.back() = !open_back;
   }
   std::vector<double> residuals;
   for (int it = 0; it < robust_iterations; ++it) {
@@ -683,6 +683,14 @@ struct Piece
   std::size_t polyline = 0;
   std::size_t source_junction = none, target_junction = none;
 };
+
+// robust_fit of a line or a circle to a piece, with its ends as they are flagged.
+template <class Model>
+Robust_fit robust_fit(Model& model, const Piece& piece, double tolerance, bool cyclic)
+{
+  return robust_fit(model, piece.points, tolerance, cyclic, piece.fixed_source, piece.fixed_target,
+                    piece.open_source, piece.open_target);
+}
 
 struct Fitted_segment
 {
@@ -768,8 +776,7 @@ inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted
 {
   const std::vector<V3>& p = piece.points;
   Line_model line;
-  Robust_fit r = robust_fit(line, p, s.tolerance, false, piece.fixed_source, piece.fixed_target, piece.open_source,
-                            piece.open_target);
+  Robust_fit r = robust_fit(line, piece, s.tolerance, false);
   if (!r.accepted || !explained_by_jitter(r, 4, s)) return false;
   Primitive c;
   c.kind = Kind::line;
@@ -792,8 +799,7 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
 {
   const std::vector<V3>& p = piece.points;
   Circle_model circle;
-  Robust_fit r = robust_fit(circle, p, s.tolerance, closed, piece.fixed_source, piece.fixed_target, piece.open_source,
-                            piece.open_target);
+  Robust_fit r = robust_fit(circle, piece, s.tolerance, closed);
   if (!r.accepted || !explained_by_jitter(r, 6, s)) return false;
   double sweep = circle.sweep(p, r.inlier, closed);
   if (sweep < 0) {
