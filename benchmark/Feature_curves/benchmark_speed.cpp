@@ -295,7 +295,7 @@ void register_benchmarks(std::vector<Cloud>& clouds, const Options& o)
           s.counters["candidates"] = double(st.candidates);
           s.counters["features"] = double(st.feature_points);
           s.counters["curves"] = double(net.polylines.size());
-          s.counters["k"] = double(st.number_of_neighbors);
+          s.counters["k"] = double(st.parameters.number_of_neighbors);
           digests()[name].push_back(digest(net));
         });
       })
@@ -970,7 +970,7 @@ int profile(const Options& o)
   Network net;
   timed("pipeline", [&] { net = FC::detect_feature_curves<CGAL::Sequential_tag>(points); });
   const auto& st = net.statistics;
-  std::cout << points.size() << " points, k " << st.number_of_neighbors << ", omega " << st.neighbor_radius << ", "
+  std::cout << points.size() << " points, k " << st.parameters.number_of_neighbors << ", omega " << st.parameters.neighbor_radius << ", "
             << st.candidates << " candidates, " << st.feature_points << " feature points, " << net.polylines.size()
             << " curves; phases";
   for (double s : st.phase_seconds) std::cout << " " << s;
@@ -980,16 +980,16 @@ int profile(const Options& o)
   std::vector<FC::Feature_type> candidates, features;
   timed("phase1", [&] {
     curvatures = FC::compute_principal_curvatures<CGAL::Sequential_tag>(points);
-    candidates = FC::select_feature_candidates(curvatures, st.ridge_threshold, st.valley_threshold);
+    candidates = FC::select_feature_candidates(curvatures, st.parameters.ridge_threshold, st.parameters.valley_threshold);
   });
-  const auto omega = FCP::combine(CGAL::parameters::neighbor_radius(st.neighbor_radius));
+  const auto omega = FCP::combine(CGAL::parameters::neighbor_radius(st.parameters.neighbor_radius));
   timed("phase2-ellipsoid", [&] {
     features = FC::filter_feature_candidates<CGAL::Sequential_tag>(points, curvatures, candidates, omega);
   });
   timed("phase2-sphere", [&] {
     auto f = FC::filter_feature_candidates<CGAL::Sequential_tag>(
       points, curvatures, candidates,
-      FCP::combine(CGAL::parameters::neighbor_radius(st.neighbor_radius),
+      FCP::combine(CGAL::parameters::neighbor_radius(st.parameters.neighbor_radius),
                    FCP::neighborhood_policy(FC::Growing_sphere_neighborhood())));
     benchmark::DoNotOptimize(f.data());
   });

@@ -338,7 +338,7 @@ Run_output fit_method(const Run_output& detected)
   n.types = detected.types;
   n.junctions = detected.library_junctions;
   n.statistics = detected.statistics;
-  const double spacing = detected.statistics.average_spacing;
+  const double spacing = detected.statistics.parameters.average_spacing;
   const auto start = std::chrono::steady_clock::now();
   auto fitted = std::make_shared<const Parametric_network>(FC::fit_parametric_curves(n, spacing));
   Run_output out;
@@ -635,7 +635,7 @@ void write_csv_row(std::ostream& os, const Row& r)
   const FC::Detection_statistics& st = r.statistics;
   os << "," << r.polylines << "," << r.flagged << "," << st.candidates << "," << st.feature_points << ","
      << st.grown_polylines << "," << st.gaps_bridged << "," << st.t_junctions << "," << st.short_curves_removed
-     << "," << csv_number(st.average_spacing) << "," << csv_number(st.neighbor_radius) << ","
+     << "," << csv_number(st.parameters.average_spacing) << "," << csv_number(st.parameters.neighbor_radius) << ","
      << csv_number(r.seconds);
   if (r.has_distances)
     os << "," << csv_number(r.distances.chamfer) << "," << csv_number(r.distances.hausdorff) << ","

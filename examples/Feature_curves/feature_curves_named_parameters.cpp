@@ -58,6 +58,6 @@ int main()
     valleys += type == FC::Feature_type::VALLEY;
   }
   std::cout << curves.size() << " feature curves: " << ridges << " ridges, " << valleys << " valleys"
-            << " (omega " << curves.statistics.neighbor_radius << ")" << std::endl;
+            << " (omega " << curves.statistics.parameters.neighbor_radius << ")" << std::endl;
   return ridges > 0 && valleys > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

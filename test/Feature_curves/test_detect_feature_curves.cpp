@@ -5,6 +5,7 @@
 #include <CGAL/Feature_curves/detect_feature_curves.h>
 
 #include "feature_shapes.h"
+#include "models.h"
 
 #include <CGAL/Point_set_3.h>
 #include <CGAL/compute_average_spacing.h>
@@ -240,20 +241,18 @@ TEST(DetectFeatureCurvesDefaults, AverageSpacingIsCgalsAndOmegaIsTwoAndAHalfTime
   const Cube_run& run = cube_run<CGAL::Parallel_if_available_tag>();
   const double s = run.spacing;
   const auto& st = run.network.statistics;
-  std::cout << "[ measured ] average spacing: CGAL " << s << ", package " << st.average_spacing
-            << "; omega " << st.neighbor_radius << "\n";
-  EXPECT_NEAR(st.average_spacing, s, 1e-9 * s);
-  EXPECT_NEAR(st.neighbor_radius, 2.5 * st.average_spacing, 1e-12 * s);
-  EXPECT_NEAR(st.neighbor_radius, 2.5 * s, 1e-9 * s);
+  std::cout << "[ measured ] average spacing: CGAL " << s << ", package " << st.parameters.average_spacing
+            << "; omega " << st.parameters.neighbor_radius << "\n";
+  EXPECT_NEAR(st.parameters.average_spacing, s, 1e-9 * s);
+  EXPECT_NEAR(st.parameters.neighbor_radius, 2.5 * st.parameters.average_spacing, 1e-12 * s);
+  EXPECT_NEAR(st.parameters.neighbor_radius, 2.5 * s, 1e-9 * s);
 }
 
 // Sequential and parallel runs give the same output, bitwise.
 TEST(DetectFeatureCurvesConcurrency, SequentialAndParallelAgreeBitwise)
 {
-#ifdef CGAL_LINKED_WITH_TBB
-  std::cout << "[ info     ] TBB linked: Parallel_if_available_tag is Parallel_tag\n";
-#else
-  std::cout << "[ info     ] TBB not linked: both runs are sequential\n";
+#ifndef CGAL_LINKED_WITH_TBB
+  GTEST_SKIP() << "TBB not linked: Parallel_if_available_tag is Sequential_tag, nothing to compare";
 #endif
   const Network& a = cube_run<CGAL::Sequential_tag>().network;
   const Network& b = cube_run<CGAL::Parallel_if_available_tag>().network;
@@ -264,7 +263,7 @@ TEST(DetectFeatureCurvesConcurrency, SequentialAndParallelAgreeBitwise)
   EXPECT_EQ(a.statistics.candidates, b.statistics.candidates);
   EXPECT_EQ(a.statistics.feature_points, b.statistics.feature_points);
   EXPECT_EQ(a.statistics.grown_polylines, b.statistics.grown_polylines);
-  EXPECT_EQ(a.statistics.average_spacing, b.statistics.average_spacing);
+  EXPECT_EQ(a.statistics.parameters.average_spacing, b.statistics.parameters.average_spacing);
 }
 
 // ---------------------------------------------------------------------------
@@ -317,7 +316,7 @@ TEST(DetectFeatureCurvesFeatureless, LargeSphereHasNoCurves)
   const std::vector<Point_3> points = sample_sphere(20000, 1.0, 0.0, 42);
   Network net;
   ASSERT_NO_THROW(net = FC::detect_feature_curves(points));
-  EXPECT_LT(net.statistics.neighbor_radius, 0.1);
+  EXPECT_LT(net.statistics.parameters.neighbor_radius, 0.1);
   EXPECT_TRUE(net.polylines.empty());
   EXPECT_EQ(net.statistics.candidates, 0u);
 }
@@ -333,13 +332,13 @@ TEST(DetectFeatureCurvesFeatureless, DefaultThresholdsFollowTheNumberOfNeighbors
     Network net;
     ASSERT_NO_THROW(net = FC::detect_feature_curves(points));
     const auto& s = net.statistics;
-    const double ratio = double(s.number_of_neighbors) / 24.0;
-    if (noise == 0) EXPECT_EQ(s.number_of_neighbors, 24u);
-    else EXPECT_GT(s.number_of_neighbors, 24u) << "the noise should raise k";
-    const double expected = 0.5 * std::pow(ratio, 0.25) / s.neighbor_radius;
-    EXPECT_NEAR(s.ridge_threshold, expected, 1e-12 * expected) << "noise " << noise;
-    EXPECT_NEAR(s.valley_threshold, -expected, 1e-12 * expected) << "noise " << noise;
-    EXPECT_NEAR(s.neighbor_radius, 2.5 * s.average_spacing * std::sqrt(ratio), 1e-12 * s.neighbor_radius);
+    const double ratio = double(s.parameters.number_of_neighbors) / 24.0;
+    if (noise == 0) EXPECT_EQ(s.parameters.number_of_neighbors, 24u);
+    else EXPECT_GT(s.parameters.number_of_neighbors, 24u) << "the noise should raise k";
+    const double expected = 0.5 * std::pow(ratio, 0.25) / s.parameters.neighbor_radius;
+    EXPECT_NEAR(s.parameters.ridge_threshold, expected, 1e-12 * expected) << "noise " << noise;
+    EXPECT_NEAR(s.parameters.valley_threshold, -expected, 1e-12 * expected) << "noise " << noise;
+    EXPECT_NEAR(s.parameters.neighbor_radius, 2.5 * s.parameters.average_spacing * std::sqrt(ratio), 1e-12 * s.parameters.neighbor_radius);
   }
 }
 
@@ -443,8 +442,8 @@ TEST(DetectFeatureCurvesOutput, MapsAreWrittenForEveryPoint)
     // Phase 1 labels by the thresholds on the dominant curvature.
     const double kf = CGAL::to_double(k.feature_curvature());
     const Feature_type expected = !k.valid                       ? Feature_type::NONE
-                                  : kf > st.ridge_threshold  ? Feature_type::RIDGE
-                                  : kf < st.valley_threshold ? Feature_type::VALLEY
+                                  : kf > st.parameters.ridge_threshold  ? Feature_type::RIDGE
+                                  : kf < st.parameters.valley_threshold ? Feature_type::VALLEY
                                                              : Feature_type::NONE;
     threshold_mismatch += c != expected;
   }
@@ -454,8 +453,8 @@ TEST(DetectFeatureCurvesOutput, MapsAreWrittenForEveryPoint)
   EXPECT_GT(features, 0u);
   EXPECT_EQ(inconsistent, 0u);
   EXPECT_EQ(threshold_mismatch, 0u);
-  EXPECT_NEAR(st.ridge_threshold, 0.5 / st.neighbor_radius, 1e-12 / st.neighbor_radius);
-  EXPECT_NEAR(st.valley_threshold, -0.5 / st.neighbor_radius, 1e-12 / st.neighbor_radius);
+  EXPECT_NEAR(st.parameters.ridge_threshold, 0.5 / st.parameters.neighbor_radius, 1e-12 / st.parameters.neighbor_radius);
+  EXPECT_NEAR(st.parameters.valley_threshold, -0.5 / st.parameters.neighbor_radius, 1e-12 / st.parameters.neighbor_radius);
 }
 
 // ---------------------------------------------------------------------------
@@ -586,9 +585,9 @@ TEST(DetectFeatureCurvesInput, ParametersOutOfRangeAreRefused)
 // from the grid the library uses.
 TEST(DetectFeatureCurvesJunctions, FandiskJunctionsLieOnTheCloud)
 {
-  const std::string file = std::string(FEATURE_CURVES_MODELS_DIR) + "/fandisk.off";
+  const std::string file = model_path("fandisk.off");
+  FEATURE_CURVES_NEED_MODEL(file);
   std::ifstream in(file);
-  if (!in) GTEST_SKIP() << file << " is missing (scripts/setup.sh unpacks it)";
   std::string header;
   std::size_t vertices = 0, faces = 0, edges = 0;
   in >> header >> vertices >> faces >> edges;
@@ -601,7 +600,7 @@ TEST(DetectFeatureCurvesJunctions, FandiskJunctionsLieOnTheCloud)
   }
   ASSERT_TRUE(in) << file;
   const auto network = FC::detect_feature_curves<CGAL::Sequential_tag>(points);
-  const double omega = network.statistics.neighbor_radius;
+  const double omega = network.statistics.parameters.neighbor_radius;
   ASSERT_GE(network.junctions.size(), 6u);
   for (const Point_3& j : network.junctions) {
     double nearest = HUGE_VAL;

@@ -111,9 +111,9 @@ std::string fingerprint(const Detection_run& r)
   const auto& st = n.statistics;
   s << "\nstatistics " << st.input_points << ' ' << st.distinct_points << ' ' << st.candidates << ' '
     << st.feature_points << ' ' << st.grown_polylines << ' ' << st.gaps_bridged << ' ' << st.t_junctions << ' '
-    << st.short_curves_removed << ' ' << bits(st.average_spacing) << ' ' << bits(st.noise) << ' '
-    << st.number_of_neighbors << ' ' << bits(st.neighbor_radius) << ' ' << bits(st.ridge_threshold) << ' '
-    << bits(st.valley_threshold) << ' ' << st.interrupted << "\nmaps\n";
+    << st.short_curves_removed << ' ' << bits(st.parameters.average_spacing) << ' ' << bits(st.parameters.noise) << ' '
+    << st.parameters.number_of_neighbors << ' ' << bits(st.parameters.neighbor_radius) << ' ' << bits(st.parameters.ridge_threshold) << ' '
+    << bits(st.parameters.valley_threshold) << ' ' << st.interrupted << "\nmaps\n";
   for (std::size_t i = 0; i < r.curvatures.size(); ++i) {
     const Curvatures& c = r.curvatures[i];
     s << bits(CGAL::to_double(c.k_max)) << ' ' << bits(CGAL::to_double(c.k_min)) << ' ';
@@ -204,13 +204,13 @@ TEST(Determinism, ReferenceRunFindsTheCube)
 {
   const Detection_run& r = sequential_reference();
   std::cout << "[ measured ] reference: " << r.network.polylines.size() << " polylines, "
-            << r.network.junctions.size() << " junctions, k " << r.network.statistics.number_of_neighbors
-            << ", noise " << r.network.statistics.noise / r.network.statistics.average_spacing << " s, "
+            << r.network.junctions.size() << " junctions, k " << r.network.statistics.parameters.number_of_neighbors
+            << ", noise " << r.network.statistics.parameters.noise / r.network.statistics.parameters.average_spacing << " s, "
             << r.network.statistics.short_curves_removed << " short curves removed\n";
   EXPECT_GE(r.network.polylines.size(), 12u);
-  EXPECT_LE(max_vertex_distance(r.network.polylines, cube_edges(1.0)), 3 * r.network.statistics.average_spacing);
+  EXPECT_LE(max_vertex_distance(r.network.polylines, cube_edges(1.0)), 3 * r.network.statistics.parameters.average_spacing);
   EXPECT_EQ(unwritten_entries(r), 0u);
-  EXPECT_GT(r.network.statistics.number_of_neighbors, 24u) << "the noise should raise k (adaptive path)";
+  EXPECT_GT(r.network.statistics.parameters.number_of_neighbors, 24u) << "the noise should raise k (adaptive path)";
 }
 
 TEST(Determinism, RepeatedRunsAreBitwiseIdentical)

@@ -354,13 +354,12 @@ TEST(FeatureCurvesOptions, CommandLineOverridesTheConfiguration)
 
 TEST(FeatureCurvesOptions, DefaultsAgreeWithTheLibrary)
 {
-  typedef CGAL::Feature_curves::internal::Fit_settings Fit;
-  const Fit fit = Fit::from(CGAL::parameters::default_values());
-  EXPECT_EQ(std::size_t(Fit_defaults::number_of_neighbors), fit.number_of_neighbors);
-  EXPECT_EQ(std::size_t(Fit_defaults::degree_fitting), fit.degree_fitting);
-  EXPECT_EQ(std::size_t(Fit_defaults::degree_monge), fit.degree_monge);
+  typedef CGAL::Feature_curves::Default_parameters Library;
+  EXPECT_EQ(std::size_t(Fit_defaults::number_of_neighbors), Library::number_of_neighbors);
+  EXPECT_EQ(std::size_t(Fit_defaults::degree_fitting), Library::degree_fitting);
+  EXPECT_EQ(std::size_t(Fit_defaults::degree_monge), Library::degree_monge);
   // The other defaults are read from the library's Default_parameters.
-  typedef CGAL::Feature_curves::internal::Default_parameters D;
+  typedef CGAL::Feature_curves::Default_parameters D;
   auto text = [](double x) {
     std::ostringstream s;
     s << x;
@@ -376,7 +375,7 @@ TEST(FeatureCurvesOptions, DefaultsAgreeWithTheLibrary)
   EXPECT_EQ(find_parameter_option("--min-length")->default_text, text(D::minimum_curve_length_factor) + " omega");
   EXPECT_EQ(find_parameter_option("--sigma")->default_text, text(D::correlation_threshold));
   EXPECT_EQ(find_parameter_option("--ellipsoid-ratio")->default_text, text(D::ellipsoid_ratio));
-  EXPECT_EQ(find_parameter_option("--xi")->default_text, text(D::gap_cone_angle_degrees));
+  EXPECT_EQ(find_parameter_option("--xi")->default_text, text(D::gap_cone_angle));
   EXPECT_EQ(find_parameter_option("--upper-bound")->default_text.find("0.5 / omega, times (k / 24)^0.25"), 0u)
     << "format";
   EXPECT_EQ(find_parameter_option("--neighbors")->default_text, "24, more on noisy points");

@@ -1133,7 +1133,7 @@ TEST(FitParametricCurvesCube, TwelveLinesMeetInEightCorners)
 {
   const std::vector<Point_3> points = sample_cube(15000, 1.0, 0.0, 42);
   const Network curves = FC::detect_feature_curves<CGAL::Sequential_tag>(points);
-  const double spacing = curves.statistics.average_spacing;
+  const double spacing = curves.statistics.parameters.average_spacing;
   const Parametric_network net = FC::fit_parametric_curves(curves, spacing);
   std::size_t lines = 0;
   double worst_direction = 0, worst_error = 0;
@@ -1246,7 +1246,7 @@ TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
     }
 
   const Network curves = FC::detect_feature_curves(shape.points);
-  const double spacing = curves.statistics.average_spacing;
+  const double spacing = curves.statistics.parameters.average_spacing;
   const Parametric_network net = FC::fit_parametric_curves(curves, spacing);
 
   // Samples nearer to an ignored facet edge than to a crease, within 4 s of it, do not vote.

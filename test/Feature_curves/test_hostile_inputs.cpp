@@ -107,17 +107,17 @@ void check_sane(const Network& net, const std::vector<Point_3>& points, const st
   const auto& st = net.statistics;
   ASSERT_EQ(net.types.size(), net.polylines.size());
   EXPECT_FALSE(st.interrupted);
-  for (double v : {st.average_spacing, st.noise, st.neighbor_radius, st.ridge_threshold, st.valley_threshold})
+  for (double v : {st.parameters.average_spacing, st.parameters.noise, st.parameters.neighbor_radius, st.parameters.ridge_threshold, st.parameters.valley_threshold})
     EXPECT_FALSE(std::isnan(v)) << "a statistic is NaN";
-  EXPECT_TRUE(fin(st.average_spacing) && fin(st.noise) && fin(st.neighbor_radius))
-    << "average spacing " << st.average_spacing << ", noise " << st.noise << ", omega " << st.neighbor_radius;
+  EXPECT_TRUE(fin(st.parameters.average_spacing) && fin(st.parameters.noise) && fin(st.parameters.neighbor_radius))
+    << "average spacing " << st.parameters.average_spacing << ", noise " << st.parameters.noise << ", omega " << st.parameters.neighbor_radius;
   double lo[3] = {infinity, infinity, infinity}, hi[3] = {-infinity, -infinity, -infinity};
   for (const Point_3& p : points)
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], p[a]);
       hi[a] = std::max(hi[a], p[a]);
     }
-  const double margin = 5 * st.neighbor_radius;
+  const double margin = 5 * st.parameters.neighbor_radius;
   auto inside = [&](const Point_3& p) {
     for (int a = 0; a < 3; ++a)
       if (!(p[a] >= lo[a] - margin && p[a] <= hi[a] + margin)) return false;
@@ -152,7 +152,7 @@ void refused_or_sane(Run run, const std::vector<Point_3>& points, const std::str
     const Network net = run();
     check_sane(net, points, what);
     std::cout << "[ observed ] " << what << ": " << net.polylines.size() << " polylines, omega "
-              << net.statistics.neighbor_radius << "\n";
+              << net.statistics.parameters.neighbor_radius << "\n";
     if (refused) *refused = false;
   } catch (const FC::Invalid_input_error& e) {
     std::cout << "[ observed ] " << what << ": refused: " << e.what() << "\n";
@@ -289,7 +289,7 @@ TEST(HostileInputs, H3_FewerPointsThanTheFitNeedsAreRefusedExactlyEnoughAreSane)
                       points, CGAL::parameters::degree_fitting(c.degree).degree_monge(2)))
       << what;
     check_sane(net, points, what);
-    EXPECT_EQ(net.statistics.number_of_neighbors, c.n) << what << ": k is capped at the number of points";
+    EXPECT_EQ(net.statistics.parameters.number_of_neighbors, c.n) << what << ": k is capped at the number of points";
     const auto curvatures = FC::compute_principal_curvatures(points, CGAL::parameters::degree_fitting(c.degree));
     ASSERT_EQ(curvatures.size(), c.n);
     for (const Curvatures& k : curvatures)
@@ -300,7 +300,7 @@ TEST(HostileInputs, H3_FewerPointsThanTheFitNeedsAreRefusedExactlyEnoughAreSane)
   Network net;
   ASSERT_NO_THROW(net = FC::detect_feature_curves(fifty, FP::number_of_neighbors(100)));
   check_sane(net, fifty, "k = 100 on 50 points");
-  EXPECT_EQ(net.statistics.number_of_neighbors, 50u);
+  EXPECT_EQ(net.statistics.parameters.number_of_neighbors, 50u);
 }
 
 TEST(HostileInputs, H4_AllPointsIdenticalAreRefused)
@@ -410,14 +410,14 @@ TEST(HostileInputs, H7_AnOffsetOfTenMillionGivesTheSameCurvesShifted)
   std::cout << "[ observed ] offset 1e7: " << net.polylines.size() << " polylines (" << count_type(net, Feature_type::RIDGE)
             << " ridges, " << count_type(net, Feature_type::VALLEY) << " valleys), " << net.junctions.size()
             << " junctions, candidates " << net.statistics.candidates << " (unshifted "
-            << ref.network.statistics.candidates << "), noise " << net.statistics.noise << " (unshifted "
-            << ref.network.statistics.noise << "); symmetric distance to the unshifted curves " << d / ref.spacing
+            << ref.network.statistics.candidates << "), noise " << net.statistics.parameters.noise << " (unshifted "
+            << ref.network.statistics.parameters.noise << "); symmetric distance to the unshifted curves " << d / ref.spacing
             << " s\n";
   EXPECT_EQ(count_type(net, Feature_type::RIDGE), count_type(ref.network, Feature_type::RIDGE));
   EXPECT_EQ(count_type(net, Feature_type::VALLEY), count_type(ref.network, Feature_type::VALLEY));
   EXPECT_EQ(net.junctions.size(), ref.network.junctions.size());
   EXPECT_LE(d, 0.5 * ref.spacing);
-  EXPECT_NEAR(net.statistics.average_spacing, ref.network.statistics.average_spacing, 1e-6 * ref.spacing);
+  EXPECT_NEAR(net.statistics.parameters.average_spacing, ref.network.statistics.parameters.average_spacing, 1e-6 * ref.spacing);
 }
 
 TEST(HostileInputs, H8_PowerOfTwoScalingIsExact)
@@ -434,7 +434,7 @@ TEST(HostileInputs, H8_PowerOfTwoScalingIsExact)
               << (net.polylines == expected) << "\n";
     EXPECT_TRUE(net.polylines == expected) << "scale 2^" << exponent;
     EXPECT_TRUE(net.types == ref.network.types) << "scale 2^" << exponent;
-    EXPECT_EQ(net.statistics.neighbor_radius, ref.network.statistics.neighbor_radius * f);
+    EXPECT_EQ(net.statistics.parameters.neighbor_radius, ref.network.statistics.parameters.neighbor_radius * f);
   }
 }
 
@@ -452,7 +452,7 @@ TEST(HostileInputs, H8b_MagnitudesWhoseSquaresAreNotRepresentableAreRefusedOrExa
         transformed(net.polylines, [&](const Point_3& p) { return Point_3(p.x() / f, p.y() / f, p.z() / f); });
       const double d = back.empty() ? infinity : symmetric_distance(back, ref.network.polylines);
       std::cout << "[ observed ] " << what << ": " << net.polylines.size() << " polylines, spacing "
-                << net.statistics.average_spacing / f << " (unscaled " << ref.spacing << "), distance to the unscaled curves "
+                << net.statistics.parameters.average_spacing / f << " (unscaled " << ref.spacing << "), distance to the unscaled curves "
                 << d / ref.spacing << " s\n";
       check_sane(net, scaled, what);
       EXPECT_EQ(net.polylines.size(), ref.network.polylines.size()) << what;
@@ -534,8 +534,8 @@ TEST(HostileInputs, H11_TenPercentOutliersKeepTheCreases)
   }
   const Network net = FC::detect_feature_curves(points);
   check_sane(net, points, "10% outliers");
-  std::cout << "[ observed ] 10% outliers: " << net.polylines.size() << " polylines, k " << net.statistics.number_of_neighbors
-            << ", noise " << net.statistics.noise / s << " s; coverage within 3 s:";
+  std::cout << "[ observed ] 10% outliers: " << net.polylines.size() << " polylines, k " << net.statistics.parameters.number_of_neighbors
+            << ", noise " << net.statistics.parameters.noise / s << " s; coverage within 3 s:";
   for (const Segment& e : cube_edges(1.0)) std::cout << ' ' << coverage(e, net.polylines, 3 * s);
   std::cout << "\n";
   for (const Segment& e : cube_edges(1.0)) EXPECT_GE(coverage(e, net.polylines, 3 * s), 0.8);
@@ -570,7 +570,7 @@ TEST(HostileInputs, H12_DensityVaryingByAHundredIsSane)
   }
   const double far = max_vertex_distance(net.polylines, cube_edges(1.0));
   std::cout << "[ observed ] density x100: " << points.size() << " points, " << net.polylines.size()
-            << " polylines, omega " << net.statistics.neighbor_radius / s << " s (s of the dense end); farthest vertex "
+            << " polylines, omega " << net.statistics.parameters.neighbor_radius / s << " s (s of the dense end); farthest vertex "
             << far / s << " s from an edge; coverage within 3 s of the x edges:";
   for (const Segment& e : along_x) std::cout << ' ' << coverage(e, net.polylines, 3 * s);
   std::cout << ", of their densest quarters:";
@@ -614,7 +614,7 @@ TEST(HostileInputs, H13_HugeRadiiCompleteWithDocumentedWork)
     check_sane(net, fewer, "k = n");
     std::cout << "[ measured ] number_of_neighbors = n = 2000: " << seconds << " s (phase 1 "
               << net.statistics.phase_seconds[0] << " s), " << net.polylines.size() << " polylines\n";
-    EXPECT_EQ(net.statistics.number_of_neighbors, fewer.size());
+    EXPECT_EQ(net.statistics.parameters.number_of_neighbors, fewer.size());
   }
 }
 

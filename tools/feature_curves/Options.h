@@ -10,7 +10,7 @@
 #define FEATURE_CURVES_TOOL_OPTIONS_H
 
 #include <CGAL/Feature_curves/IO/read_polylines.h> // the package's strict number parsing
-#include <CGAL/Feature_curves/internal/Default_parameters.h>
+#include <CGAL/Feature_curves/Default_parameters.h>
 
 #include <algorithm>
 #include <array>
@@ -281,7 +281,7 @@ inline std::string times_omega(double factor) { return number_text(factor) + " o
 // The default curvature thresholds, as detect_feature_curves() sets them.
 inline std::string threshold_default(double factor)
 {
-  const double exponent = CGAL::Feature_curves::internal::Default_parameters::threshold_growth_exponent;
+  const double exponent = CGAL::Feature_curves::Default_parameters::threshold_growth_exponent;
   const std::string k = std::to_string(Fit_defaults::number_of_neighbors);
   return number_text(factor) + " / omega, times (k / " + k + ")^" + number_text(exponent) + " for k > " + k +
          " neighbours";
@@ -355,7 +355,7 @@ inline void parse_size(std::string_view value, int& width, int& height)
 inline const std::vector<Parameter_option>& parameter_options()
 {
   using namespace internal;
-  typedef CGAL::Feature_curves::internal::Default_parameters D;
+  typedef CGAL::Feature_curves::Default_parameters D;
   typedef Parameters P;
   static const std::vector<Parameter_option> table = {
     {"--neighbors", nullptr, "K", nullptr, true, "number_of_neighbors",
@@ -395,7 +395,7 @@ inline const std::vector<Parameter_option>& parameter_options()
      number_text(D::ellipsoid_ratio), "short / long axes of the ellipsoid, in (0, 1]",
      &set_double<&P::ellipsoid_ratio>},
     {"--xi", "--gap-cone-angle", "DEGREES", nullptr, true, "gap_cone_angle",
-     number_text(D::gap_cone_angle_degrees), "half-angle of the cone in which a curve end looks for another, in (0, 90)",
+     number_text(D::gap_cone_angle), "half-angle of the cone in which a curve end looks for another, in (0, 90)",
      &set_double<&P::gap_cone_angle>},
     {"--max-gap", nullptr, "LENGTH", nullptr, true, "maximum_gap_length",
      times_omega(D::maximum_gap_factor), "longest gap bridged (phase 4)", &set_double<&P::maximum_gap_length>},

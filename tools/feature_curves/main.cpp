@@ -121,25 +121,24 @@ void detect(const Point_set& points, const Parameters& p, const Policy& policy,
   const fc::Detection_statistics& s = d.network.statistics;
   if (s.interrupted) return;
 
-  // The values of phases 2 and 4 as the library derives them from omega.
-  typedef fc::internal::Default_parameters D;
-  const auto correlation = fc::internal::Correlation_settings::from(np, s.neighbor_radius);
-  const auto chaining = fc::internal::Chaining_settings::from(np, s.neighbor_radius);
+  // Every value as the library resolved it.
+  const fc::Detection_parameters& r = s.parameters;
   Used_parameters& u = d.used;
-  u.number_of_neighbors = used(p.number_of_neighbors, double(s.number_of_neighbors));
-  u.degree_fitting = used(p.degree_fitting, double(p.degree_fitting.value_or(Fit_defaults::degree_fitting)));
-  u.degree_monge = used(p.degree_monge, double(p.degree_monge.value_or(Fit_defaults::degree_monge)));
-  u.neighbor_radius = used(p.neighbor_radius, s.neighbor_radius);
-  u.neighbor_radius_factor = used(p.neighbor_radius_factor, p.neighbor_radius_factor.value_or(D::neighbor_radius_factor));
-  u.ridge_threshold = used(p.ridge_threshold, s.ridge_threshold);
-  u.valley_threshold = used(p.valley_threshold, s.valley_threshold);
-  u.correlation_threshold = used(p.correlation_threshold, correlation.threshold);
-  u.correlation_radius = used(p.correlation_radius, correlation.radius);
-  u.ellipsoid_ratio = used(p.ellipsoid_ratio, correlation.ratio);
-  u.gap_cone_angle = used(p.gap_cone_angle, p.gap_cone_angle.value_or(D::gap_cone_angle_degrees));
-  u.maximum_gap_length = used(p.maximum_gap_length, chaining.maximum_gap);
-  u.minimum_curve_length = used(p.minimum_curve_length, chaining.minimum_length);
-  u.join_t_junctions = chaining.join_t_junctions;
+  u.number_of_neighbors = used(p.number_of_neighbors, double(r.number_of_neighbors));
+  u.degree_fitting = used(p.degree_fitting, double(r.degree_fitting));
+  u.degree_monge = used(p.degree_monge, double(r.degree_monge));
+  u.neighbor_radius = used(p.neighbor_radius, r.neighbor_radius);
+  u.neighbor_radius_factor = used(p.neighbor_radius_factor,
+                                  p.neighbor_radius_factor.value_or(fc::Default_parameters::neighbor_radius_factor));
+  u.ridge_threshold = used(p.ridge_threshold, r.ridge_threshold);
+  u.valley_threshold = used(p.valley_threshold, r.valley_threshold);
+  u.correlation_threshold = used(p.correlation_threshold, r.correlation_threshold);
+  u.correlation_radius = used(p.correlation_radius, r.correlation_radius);
+  u.ellipsoid_ratio = used(p.ellipsoid_ratio, r.ellipsoid_ratio);
+  u.gap_cone_angle = used(p.gap_cone_angle, r.gap_cone_angle);
+  u.maximum_gap_length = used(p.maximum_gap_length, r.maximum_gap_length);
+  u.minimum_curve_length = used(p.minimum_curve_length, r.minimum_curve_length);
+  u.join_t_junctions = r.join_t_junctions;
   u.join_t_junctions_default = !p.join_t_junctions.has_value();
   u.incremental = p.heuristic.value_or(Heuristic::ELLIPSOID) == Heuristic::INCREMENTAL;
   u.policy_default = !p.heuristic.has_value();
@@ -188,7 +187,7 @@ Fitting fit(const Network& n, const Fitting_parameters& p)
   f.corner_angle = used(p.corner_angle, p.corner_angle.value_or(Fitting_defaults::corner_angle));
   const Clock::time_point start = Clock::now();
   f.network = fc::fit_parametric_curves(
-    n, n.statistics.average_spacing,
+    n, n.statistics.parameters.average_spacing,
     fcp::combine(fcp::fitting_tolerance(p.fitting_tolerance), fcp::corner_angle(p.corner_angle)));
   f.seconds = seconds_since(start);
   return f;
@@ -238,9 +237,9 @@ void report(const Options& options, const Point_set& points, const Network& resu
   std::ostream& out = std::cout;
   out << "input     " << options.input << ": " << s.input_points << " points (" << s.distinct_points
       << " distinct), " << (points.has_normal_map() ? "with" : "without") << " normals\n"
-      << "scale     average spacing " << s.average_spacing << ", k " << s.number_of_neighbors
-      << ", omega " << s.neighbor_radius << ", ridge threshold " << s.ridge_threshold
-      << ", valley threshold " << s.valley_threshold << "\n"
+      << "scale     average spacing " << s.parameters.average_spacing << ", k " << s.parameters.number_of_neighbors
+      << ", omega " << s.parameters.neighbor_radius << ", ridge threshold " << s.parameters.ridge_threshold
+      << ", valley threshold " << s.parameters.valley_threshold << "\n"
       << std::fixed << std::setprecision(3)
       << "phase 1   " << std::setw(8) << s.phase_seconds[0] << " s  curvatures: " << s.candidates
       << " candidates\n"
@@ -307,8 +306,8 @@ void write_json(std::ostream& os, const Options& options, const Point_set& point
   }
   json.end_object();
 
-  json.begin_object("scale").value("average_spacing", s.average_spacing).value("noise", s.noise)
-    .value("neighbor_radius", s.neighbor_radius).end_object();
+  json.begin_object("scale").value("average_spacing", s.parameters.average_spacing).value("noise", s.parameters.noise)
+    .value("neighbor_radius", s.parameters.neighbor_radius).end_object();
 
   json.begin_object("counts")
     .value("candidates", s.candidates)
@@ -502,7 +501,7 @@ int run(const std::vector<std::string>& arguments)
   std::vector<Point_phase> phases;
   if (!options.points_output.empty() ||
       (!options.render_output.empty() && options.render.point_colors == Point_colors::PHASE))
-    phases = classify_points(points, d.candidates, d.features, n.polylines, n.types, n.statistics.neighbor_radius);
+    phases = classify_points(points, d.candidates, d.features, n.polylines, n.types, n.statistics.parameters.neighbor_radius);
 
   auto written = [&](const char* option) -> Atomic_output* {
     auto found = output_of.find(option);
@@ -516,7 +515,7 @@ int run(const std::vector<std::string>& arguments)
   if (Atomic_output* out = written("--obj")) write_curves_obj(out->stream(), n.polylines, n.types);
   if (Atomic_output* out = written("--parametric")) write_parametric_json(out->stream(), fitting.network);
   if (Atomic_output* out = written("--parametric-polylines"))
-    if (!fc::IO::write_polylines(out->stream(), fitting.network.sample(n.statistics.average_spacing).polylines))
+    if (!fc::IO::write_polylines(out->stream(), fitting.network.sample(n.statistics.parameters.average_spacing).polylines))
       throw Output_error("error while writing '" + out->path() + "'");
   if (Atomic_output* out = written("--points"))
     write_points_ply(out->stream(), points, phases, d.candidates, options.binary);

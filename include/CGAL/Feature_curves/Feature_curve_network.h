@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The output of the package: feature curves as polylines, with their types.
 #ifndef CGAL_FEATURE_CURVES_FEATURE_CURVE_NETWORK_H
 #define CGAL_FEATURE_CURVES_FEATURE_CURVE_NETWORK_H
 
+#include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
 
 #include <cstddef>
@@ -11,7 +13,7 @@ namespace CGAL {
 namespace Feature_curves {
 
 /// \ingroup PkgFeatureCurvesRef
-/// Counts and timings of one run of `detect_feature_curves()`.
+/// Counts, timings and parameters of one run of `detect_feature_curves()`.
 struct Detection_statistics
 {
   std::size_t input_points = 0;    ///< points given
@@ -22,14 +24,10 @@ struct Detection_statistics
   std::size_t gaps_bridged = 0;    ///< phase 4: pairs of ends joined
   std::size_t t_junctions = 0;     ///< phase 4: ends joined to the inside of a curve
   std::size_t short_curves_removed = 0; ///< phase 4: isolated curves shorter than the minimum
-  double average_spacing = 0;      ///< of the distinct points
-  double noise = 0;                ///< estimated standard deviation of the noise
-  std::size_t number_of_neighbors = 0; ///< k of the jet fits, as used
-  double neighbor_radius = 0;      ///< omega, as used
-  double ridge_threshold = 0;      ///< as used
-  double valley_threshold = 0;     ///< as used
   double phase_seconds[4] = {0, 0, 0, 0}; ///< wall time of each phase
   bool interrupted = false;        ///< the callback stopped the run; the curves are then empty
+  /// Every parameter as the run used it: the scale measured and the defaults resolved.
+  Detection_parameters parameters;
 };
 
 /*!

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Phase 4: the junction-aware chainer.
 #ifndef CGAL_FEATURE_CURVES_CHAIN_FEATURE_CURVES_H
 #define CGAL_FEATURE_CURVES_CHAIN_FEATURE_CURVES_H
@@ -5,8 +6,12 @@
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Feature_curves/Feature_curve_network.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
-#include <CGAL/Feature_curves/internal/Default_parameters.h>
+#include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Input_points.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
+#include <CGAL/Feature_curves/internal/Resolve_parameters.h>
+#include <CGAL/Feature_curves/internal/User_input.h>
+#include <CGAL/Feature_curves/resolve_detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
 #include <CGAL/Feature_curves/parameters.h>
 
@@ -16,6 +21,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <tuple>
@@ -32,23 +38,35 @@ struct Chaining_settings
   bool join_t_junctions = true;
   double minimum_length = 0;    // isolated curves shorter than this are dropped
 
-  template <class NP>
-  static Chaining_settings from(const NP& np, double omega)
+  static Chaining_settings from(const Detection_parameters& p)
   {
     Chaining_settings s;
-    s.maximum_gap = length_parameter(np, internal_np::maximum_gap_length,
-                                     Default_parameters::maximum_gap_factor * omega, "maximum_gap_length");
-    const double xi = parameter_value(np, internal_np::gap_cone_angle, Default_parameters::gap_cone_angle_degrees);
-    if (!(xi > 0 && xi < 90)) throw Invalid_input_error("gap_cone_angle must be in (0, 90) degrees");
-    s.cone_cosine = std::cos(xi * 3.14159265358979323846 / 180.0);
-    s.join_t_junctions = parameter_value(np, internal_np::join_t_junctions, true);
-    s.minimum_length = parameter_value(np, internal_np::minimum_curve_length,
-                                       Default_parameters::minimum_curve_length_factor * omega);
-    if (!(s.minimum_length >= 0) || !std::isfinite(s.minimum_length))
-      throw Invalid_input_error("minimum_curve_length must be a non-negative finite length");
+    s.maximum_gap = p.maximum_gap_length;
+    s.cone_cosine = std::cos(p.gap_cone_angle * 3.14159265358979323846 / 180.0);
+    s.join_t_junctions = p.join_t_junctions;
+    s.minimum_length = p.minimum_curve_length;
     return s;
   }
 };
+
+// Checks resolved parameters of phase 4 (they may come from anywhere).
+inline void check_chaining_parameters(const Detection_parameters& p)
+{
+  check_positive_length(p.maximum_gap_length, "maximum_gap_length");
+  if (!(p.gap_cone_angle > 0 && p.gap_cone_angle < 90)) refuse("gap_cone_angle must be in (0, 90) degrees", p.gap_cone_angle);
+  if (!(p.minimum_curve_length >= 0) || !std::isfinite(p.minimum_curve_length))
+    refuse("minimum_curve_length must be a non-negative finite length", p.minimum_curve_length);
+}
+
+template <class GeomTraits>
+void check_chainable(const Feature_curve_network<GeomTraits>& curves)
+{
+  if (curves.types.size() != curves.polylines.size())
+    throw Invalid_input_error("chain_feature_curves: one type per polyline is needed");
+  for (const auto& polyline : curves.polylines)
+    for (const auto& p : polyline)
+      if (!is_finite_point(p)) throw Invalid_input_error("a polyline has a non-finite vertex");
+}
 
 // Joins the polylines of phase 3 into a curve graph:
 //  1. ends that face each other, or whose rays meet, within the maximum gap
@@ -705,11 +723,82 @@ private:
   std::vector<Feature_type> m_types;
 };
 
+// The candidate points and a grid of them, of cell `radius`: what
+// keep_junctions_on_surface() searches.  It does not depend on the curves,
+// so that it can be built while the chainer runs.
+template <class GT>
+struct Candidate_grid
+{
+  std::vector<std::uint32_t> members;
+  std::unique_ptr<const Point_grid<GT>> grid;
+
+  template <class ConcurrencyTag>
+  void build(const std::vector<typename GT::Point_3>& points, const std::vector<Feature_type>& candidates,
+             double radius)
+  {
+    for (std::uint32_t i = 0; i < candidates.size(); ++i)
+      if (candidates[i] != Feature_type::NONE) members.push_back(i);
+    if (!members.empty()) grid = std::make_unique<const Point_grid<GT>>(points, members, radius, ConcurrencyTag());
+  }
+};
+
+// Puts back on the surface the junctions that the chainer placed farther than
+// `radius` from every candidate point: rays of nearly parallel or bending ends
+// can meet in the air, and no corner lies where the cloud has no crease.  Such
+// a junction moves to its nearest candidate, in every curve that shares it.
+template <class GT>
+std::size_t keep_junctions_on_surface(const std::vector<typename GT::Point_3>& points,
+                                      const Candidate_grid<GT>& candidates, double radius,
+                                      Feature_curve_network<GT>& curves)
+{
+  typedef typename GT::Point_3 Point_3;
+  const std::vector<std::uint32_t>& members = candidates.members;
+  if (members.empty() || curves.junctions.empty()) return 0;
+  const Point_grid<GT>& grid = *candidates.grid;
+  std::size_t moved = 0;
+  for (Point_3& junction : curves.junctions) {
+    bool near = false;
+    grid.for_each_in_ball(junction, radius, [&](std::size_t) { near = true; });
+    if (near) continue;
+    double best = HUGE_VAL;
+    std::uint32_t nearest = members.front();
+    for (std::uint32_t i : members) {
+      const double d = CGAL::to_double(CGAL::squared_distance(points[i], junction));
+      if (d < best) best = d, nearest = i;
+    }
+    const Point_3 old = junction;
+    junction = points[nearest];
+    for (auto& polyline : curves.polylines) {
+      if (polyline.front() == old) polyline.front() = junction;
+      if (polyline.back() == old) polyline.back() = junction;
+    }
+    ++moved;
+  }
+  return moved;
+}
+
+// Phase 4 as detect_feature_curves() runs it, on the distinct points: the
+// chainer, while the grid of the candidates is built, then the junctions put
+// back on the surface.
+template <class ConcurrencyTag, class GeomTraits>
+void chain_on_surface(const std::vector<typename GeomTraits::Point_3>& points,
+                      const std::vector<Feature_type>& candidates, const Detection_parameters& p,
+                      Feature_curve_network<GeomTraits>& curves)
+{
+  Candidate_grid<GeomTraits> surface;
+  run_together<ConcurrencyTag>(
+    [&] { Curve_chainer<GeomTraits>(Chaining_settings::from(p)).run(curves); },
+    [&] { surface.template build<ConcurrencyTag>(points, candidates, p.neighbor_radius); });
+  keep_junctions_on_surface(points, surface, p.neighbor_radius, curves);
+}
+
 } // namespace internal
 
 /*!
   \ingroup PkgFeatureCurvesAlgorithms
-  Phase 4: joins the polylines of `grow_feature_curves()` into a curve graph.
+  Phase 4 on polylines alone: joins the polylines of `grow_feature_curves()`
+  into a curve graph, as the call with the points below does, but for its last
+  step (junctions put back on the surface), which needs the cloud.
   Two ends that face each other across a gap are bridged; three or more ends
   whose rays meet (a corner where creases meet) are moved to one junction
   point, the least-squares meeting point of their rays; with
@@ -738,21 +827,88 @@ template <class GeomTraits, class NP = CGAL::parameters::Default_named_parameter
 void chain_feature_curves(Feature_curve_network<GeomTraits>& curves,
                           const NP& np = CGAL::parameters::default_values())
 {
-  if (curves.types.size() != curves.polylines.size())
-    throw Invalid_input_error("chain_feature_curves: one type per polyline is needed");
-  double omega = 0;
+  internal::check_chainable(curves);
+  Detection_parameters p;
   const bool needs_omega = !internal::parameter_given(np, internal_np::maximum_gap_length) ||
                            !internal::parameter_given(np, internal_np::minimum_curve_length);
   if (needs_omega) {
     if (!internal::parameter_given(np, CGAL::internal_np::neighbor_radius))
       throw Invalid_input_error("chain_feature_curves needs neighbor_radius, or both maximum_gap_length "
                                 "and minimum_curve_length");
-    omega = internal::neighbor_radius(np, 0.0);
+    p.neighbor_radius = internal::resolve_neighbor_radius(np, 0.0, 0);
   }
-  for (const auto& polyline : curves.polylines)
-    for (const auto& p : polyline)
-      if (!internal::is_finite_point(p)) throw Invalid_input_error("a polyline has a non-finite vertex");
-  internal::Curve_chainer<GeomTraits>(internal::Chaining_settings::from(np, omega)).run(curves);
+  internal::resolve_chaining(np, p);
+  internal::Curve_chainer<GeomTraits>(internal::Chaining_settings::from(p)).run(curves);
+}
+
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Phase 4 with the parameters of `resolve_detection_parameters()`: joins the
+  polylines of `grow_feature_curves()` into a curve graph, as
+  `detect_feature_curves()` does, in these steps:
+  1. ends that face each other across a gap are bridged; three or more ends
+     whose rays meet (a corner where creases meet) move to one junction, the
+     least-squares meeting point of their rays;
+  2. with `parameters.join_t_junctions`, an end that points at the inside of
+     another curve of its type is joined to it, and that curve is split there;
+  3. two curves of one type that meet at a point where nothing else ends
+     become one, and a curve whose ends meet is closed;
+  4. curves shorter than `parameters.minimum_curve_length` that touch no other are dropped;
+  5. a junction that lies farther than omega from every candidate point (rays
+     of nearly parallel ends can meet in the air) moves onto the nearest
+     candidate, in every curve that ends there.
+  An end joins only what lies within `parameters.maximum_gap_length` and
+  inside its cone of half-angle `parameters.gap_cone_angle` around its tangent.
+
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`; all give the same curves.
+  \param points the input points
+  \param candidates the output of `select_feature_candidates()` on `points`
+  (the candidates of both types hold the surface of step 5)
+  \param curves the output of `grow_feature_curves()`; taken by value, so that
+  a caller that no longer needs it can move it in
+  \param parameters the output of `resolve_detection_parameters()` on `points`
+  \param np optional named parameters: `point_map`.
+  \returns the curve graph: curves that meet share the identical point as an
+  end point, and a closed curve has `front() == back()`; its
+  `statistics.parameters` is `parameters`.
+*/
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,
+          class NP = CGAL::parameters::Default_named_parameters>
+Feature_curve_network<GeomTraits>
+chain_feature_curves(const PointRange& points, const std::vector<Feature_type>& candidates,
+                     Feature_curve_network<GeomTraits> curves, const Detection_parameters& parameters,
+                     const NP& np = CGAL::parameters::default_values())
+{
+  internal::check_chainable(curves);
+  internal::check_chaining_parameters(parameters);
+  internal::check_positive_length(parameters.neighbor_radius, "neighbor_radius");
+  const auto input = internal::read_distinct_input<ConcurrencyTag>(points, np);
+  const auto distinct_candidates = internal::on_distinct_points(candidates, input.input, "candidates");
+  internal::chain_on_surface<ConcurrencyTag>(input.points(), distinct_candidates, parameters, curves);
+  curves.statistics.parameters = parameters;
+  return curves;
+}
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Phase 4 with named parameters: as the call above with the parameters that
+  `resolve_detection_parameters(points, np)` resolves (the scale is measured
+  only when `neighbor_radius` is not given).
+
+  \param np optional named parameters: `point_map`, `neighbor_radius`,
+  `maximum_gap_length`, `gap_cone_angle`, `join_t_junctions`,
+  `minimum_curve_length`, as in `detect_feature_curves()`.
+*/
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,
+          class NP = CGAL::parameters::Default_named_parameters>
+Feature_curve_network<GeomTraits>
+chain_feature_curves(const PointRange& points, const std::vector<Feature_type>& candidates,
+                     Feature_curve_network<GeomTraits> curves, const NP& np = CGAL::parameters::default_values())
+{
+  return chain_feature_curves<ConcurrencyTag>(points, candidates, std::move(curves),
+                                              internal::resolve_for_phase<ConcurrencyTag>(points, np), np);
 }
 
 } // namespace Feature_curves

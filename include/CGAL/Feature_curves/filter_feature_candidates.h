@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Phase 2: keep the candidates whose neighbourhood lies along a line.
 #ifndef CGAL_FEATURE_CURVES_FILTER_FEATURE_CANDIDATES_H
 #define CGAL_FEATURE_CURVES_FILTER_FEATURE_CANDIDATES_H
@@ -6,10 +7,11 @@
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Oriented_ellipsoid_neighborhood.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
-#include <CGAL/Feature_curves/internal/Default_parameters.h>
-#include <CGAL/Feature_curves/internal/Input_points.h>
-#include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+#include <CGAL/Feature_curves/internal/Resolve_parameters.h>
+#include <CGAL/Feature_curves/internal/User_input.h>
+#include <CGAL/Feature_curves/resolve_detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/Feature_curves/parameters.h>
 
@@ -27,23 +29,18 @@ namespace internal {
 
 struct Correlation_settings
 {
-  double radius = 0;     // delta
-  double ratio = 0;      // c
-  double threshold = 0;  // sigma_min
+  double radius = 0;          // delta
+  double ratio = 0;           // c
+  double threshold = 0;       // sigma_min
   double neighbor_radius = 0; // omega
 
-  template <class NP>
-  static Correlation_settings from(const NP& np, double omega)
+  static Correlation_settings from(const Detection_parameters& p)
   {
     Correlation_settings s;
-    s.neighbor_radius = omega;
-    s.radius = length_parameter(np, internal_np::correlation_radius,
-                                Default_parameters::correlation_radius_factor * omega, "correlation_radius");
-    s.ratio = parameter_value(np, internal_np::ellipsoid_ratio, Default_parameters::ellipsoid_ratio);
-    if (!(s.ratio > 0 && s.ratio <= 1)) throw Invalid_input_error("ellipsoid_ratio must be in (0, 1]");
-    s.threshold = parameter_value(np, internal_np::correlation_threshold, Default_parameters::correlation_threshold);
-    if (!(s.threshold >= 0 && s.threshold <= 1))
-      throw Invalid_input_error("correlation_threshold must be in [0, 1]");
+    s.radius = p.correlation_radius;
+    s.ratio = p.ellipsoid_ratio;
+    s.threshold = p.correlation_threshold;
+    s.neighbor_radius = p.neighbor_radius;
     return s;
   }
 };
@@ -78,41 +75,32 @@ bool filter_candidates(const std::vector<typename GeomTraits::Point_3>& points,
   return true;
 }
 
-template <class GeomTraits, class PointRange, class PointMap>
-std::vector<typename GeomTraits::Point_3> copy_points(const PointRange& range, PointMap point_map)
+// Checks resolved parameters of phase 2 (they may come from anywhere).
+inline void check_correlation_parameters(const Detection_parameters& p)
 {
-  std::vector<typename GeomTraits::Point_3> points;
-  for (const auto& item : range) {
-    points.push_back(get(point_map, item));
-    if (!is_finite_point(points.back()))
-      throw Invalid_input_error("input point " + std::to_string(points.size() - 1) +
-                                " has a non-finite coordinate (NaN or infinity)");
-  }
-  if (points.empty()) throw Invalid_input_error("the input point range is empty");
-  return points;
-}
-
-template <class Curvatures, class Labels>
-void check_sizes(std::size_t n, const Curvatures& curvatures, const Labels& labels)
-{
-  if (curvatures.size() != n || labels.size() != n)
-    throw Invalid_input_error("points, curvatures and labels must have the same size (" +
-                              std::to_string(n) + ", " + std::to_string(curvatures.size()) + ", " +
-                              std::to_string(labels.size()) + ")");
+  check_positive_length(p.correlation_radius, "correlation_radius");
+  check_positive_length(p.neighbor_radius, "neighbor_radius");
+  if (!(p.ellipsoid_ratio > 0 && p.ellipsoid_ratio <= 1)) refuse("ellipsoid_ratio must be in (0, 1]", p.ellipsoid_ratio);
+  if (!(p.correlation_threshold >= 0 && p.correlation_threshold <= 1))
+    refuse("correlation_threshold must be in [0, 1]", p.correlation_threshold);
 }
 
 } // namespace internal
 
 /*!
   \ingroup PkgFeatureCurvesAlgorithms
-  Phase 2: keeps the candidates whose neighbourhood among the candidates of the
-  same type is linear, in the sense of `Linearity_accumulator`: linearity at
-  least `correlation_threshold`.  The neighbourhood is chosen by the policy.
+  Phase 2 with the parameters of `resolve_detection_parameters()`: keeps the
+  candidates whose neighbourhood among the candidates of the same type is
+  linear, in the sense of `Linearity_accumulator`: linearity at least
+  `parameters.correlation_threshold`.  The neighbourhood is chosen by the
+  policy.
 
-  \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`; all give the same labels.
   \param points the input points
   \param curvatures the output of `compute_principal_curvatures()` on `points`
   \param candidates the output of `select_feature_candidates()`
+  \param parameters the output of `resolve_detection_parameters()` on `points`
   \param np optional named parameters:
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
@@ -120,12 +108,6 @@ void check_sizes(std::size_t n, const Curvatures& curvatures, const Labels& labe
       \cgalParamDescription{a model of `CorrelationNeighborhood`}
       \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`}
     \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius}
-      \cgalParamDescription{omega} \cgalParamDefault{`neighbor_radius_factor` (2.5) times the average spacing}
-    \cgalParamNEnd
-    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{3 omega} \cgalParamNEnd
-    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c, in (0, 1]} \cgalParamDefault{0.5} \cgalParamNEnd
-    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min, in [0, 1]} \cgalParamDefault{0.75} \cgalParamNEnd
     \cgalParamNBegin{callback} \cgalParamDescription{progress; `false` stops and returns an empty vector} \cgalParamNEnd
   \cgalNamedParamsEnd
 
@@ -134,28 +116,53 @@ void check_sizes(std::size_t n, const Curvatures& curvatures, const Labels& labe
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,
           class NP = CGAL::parameters::Default_named_parameters>
 std::vector<Feature_type>
-filter_feature_candidates(const PointRange& points,
-                          const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
-                          const std::vector<Feature_type>& candidates,
+filter_feature_candidates(const PointRange& points, const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                          const std::vector<Feature_type>& candidates, const Detection_parameters& parameters,
                           const NP& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  typedef Point_set_processing_3_np_helper<PointRange, NP> Helper;
-  const auto pts = internal::copy_points<GeomTraits>(points, Helper::get_const_point_map(points, np));
-  internal::check_sizes(pts.size(), curvatures, candidates);
-  const double omega = internal::standalone_neighbor_radius<GeomTraits>(pts, np);
-  const auto settings = internal::Correlation_settings::from(np, omega);
+  internal::check_correlation_parameters(parameters);
+  const auto input = internal::read_distinct_input<ConcurrencyTag>(points, np);
+  const auto distinct_curvatures = internal::on_distinct_points(curvatures, input.input, "curvatures");
+  const auto distinct_candidates = internal::on_distinct_points(candidates, input.input, "candidates");
   const auto policy = choose_parameter(get_parameter(np, internal_np::neighborhood_policy),
                                        Oriented_ellipsoid_neighborhood());
-  internal::Progress progress(
-    choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>()));
-  progress.start_step(pts.size(), 0.0, 1.0);
+  internal::Progress progress(internal::callback_of(np));
+  progress.start_step(input.points().size(), 0.0, 1.0);
   std::vector<Feature_type> features;
-  if (!internal::filter_candidates<ConcurrencyTag>(pts, curvatures, candidates, policy, settings,
-                                                   progress, features))
+  if (!internal::filter_candidates<ConcurrencyTag>(input.points(), distinct_curvatures, distinct_candidates, policy,
+                                                   internal::Correlation_settings::from(parameters), progress,
+                                                   features))
     return {};
-  return features;
+  return internal::on_input_points(features, input.input);
+}
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Phase 2 with named parameters: as the call above with the parameters that
+  `resolve_detection_parameters(points, np)` resolves (the scale is measured
+  only when `neighbor_radius` is not given).
+
+  \param np optional named parameters: those of the call above, and
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{neighbor_radius}
+      \cgalParamDescription{omega} \cgalParamDefault{`neighbor_radius_factor` (2.5) times the average spacing}
+    \cgalParamNEnd
+    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c, in (0, 1]} \cgalParamDefault{0.5} \cgalParamNEnd
+    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min, in [0, 1]} \cgalParamDefault{0.75} \cgalParamNEnd
+  \cgalNamedParamsEnd
+*/
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,
+          class NP = CGAL::parameters::Default_named_parameters>
+std::vector<Feature_type>
+filter_feature_candidates(const PointRange& points, const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                          const std::vector<Feature_type>& candidates,
+                          const NP& np = CGAL::parameters::default_values())
+{
+  return filter_feature_candidates<ConcurrencyTag>(
+    points, curvatures, candidates, internal::resolve_for_phase<ConcurrencyTag>(points, np), np);
 }
 
 } // namespace Feature_curves

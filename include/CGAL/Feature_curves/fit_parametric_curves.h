@@ -262,7 +262,7 @@ struct Parametric_curve_network
     }
     for (std::size_t j = 0; j < junctions.size(); ++j)
       if (degree(j) >= 3) result.junctions.push_back(junctions[j]);
-    result.statistics.average_spacing = CGAL::to_double(average_spacing);
+    result.statistics.parameters.average_spacing = CGAL::to_double(average_spacing);
     return result;
   }
 };
@@ -408,7 +408,7 @@ struct Parametric_curve_network
   \param curves the curve network, for example the result of `detect_feature_curves()`;
          every polyline needs two distinct vertices and one type
   \param average_spacing the average spacing of the points the curves were
-         detected on (`curves.statistics.average_spacing` after
+         detected on (`curves.statistics.parameters.average_spacing` after
          `detect_feature_curves()`), the unit of the tolerance and of the window
          of the corners
   \param np optional named parameters of `CGAL::Feature_curves::parameters`:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Phase 3: polylines grown through the feature points.
 #ifndef CGAL_FEATURE_CURVES_GROW_FEATURE_CURVES_H
 #define CGAL_FEATURE_CURVES_GROW_FEATURE_CURVES_H
@@ -5,7 +6,9 @@
 #include <CGAL/Feature_curves/Feature_curve_network.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
-#include <CGAL/Feature_curves/filter_feature_candidates.h>
+#include <CGAL/Feature_curves/Detection_parameters.h>
+#include <CGAL/Feature_curves/internal/User_input.h>
+#include <CGAL/Feature_curves/resolve_detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Crease_locator.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
@@ -238,31 +241,58 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
 
 /*!
   \ingroup PkgFeatureCurvesAlgorithms
-  Phase 3: grows polylines through the feature points (the output of
+  Phase 3 with the parameters of `resolve_detection_parameters()`: grows
+  polylines through the feature points (the output of
   `filter_feature_candidates()`), ridges and valleys apart.  Seeds are taken by
   decreasing curvature ratio; from each, the curve advances by steps of omega
   along the feature direction, the principal direction of the curvature of
-  smaller magnitude, which runs along a ridge or valley.
+  smaller magnitude, which runs along a ridge or valley; each vertex is then
+  placed on the crest of the points around it.
 
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`; all give the same polylines.
   \param points the input points
   \param curvatures the output of `compute_principal_curvatures()`
   \param features the output of `filter_feature_candidates()`
-  \param np optional named parameters: `point_map`, and `neighbor_radius` (omega,
-  default `neighbor_radius_factor` (2.5) times the average spacing).
-  \returns the polylines, not yet chained (no junctions).
+  \param parameters the output of `resolve_detection_parameters()` on `points`
+  (omega is `parameters.neighbor_radius`)
+  \param np optional named parameters: `point_map`.
+  \returns the polylines, not yet chained (no junctions); its
+  `statistics.parameters` is `parameters`.
 */
-template <class PointRange, class GeomTraits, class NP = CGAL::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,
+          class NP = CGAL::parameters::Default_named_parameters>
 Feature_curve_network<GeomTraits>
-grow_feature_curves(const PointRange& points,
-                    const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
-                    const std::vector<Feature_type>& features,
+grow_feature_curves(const PointRange& points, const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                    const std::vector<Feature_type>& features, const Detection_parameters& parameters,
                     const NP& np = CGAL::parameters::default_values())
 {
-  typedef Point_set_processing_3_np_helper<PointRange, NP> Helper;
-  const auto pts = internal::copy_points<GeomTraits>(points, Helper::get_const_point_map(points, np));
-  internal::check_sizes(pts.size(), curvatures, features);
-  const double omega = internal::standalone_neighbor_radius<GeomTraits>(pts, np);
-  return internal::grow_curves(pts, curvatures, features, omega);
+  internal::check_positive_length(parameters.neighbor_radius, "neighbor_radius");
+  const auto input = internal::read_distinct_input<ConcurrencyTag>(points, np);
+  Feature_curve_network<GeomTraits> network = internal::grow_curves<ConcurrencyTag>(
+    input.points(), internal::on_distinct_points(curvatures, input.input, "curvatures"),
+    internal::on_distinct_points(features, input.input, "features"), parameters.neighbor_radius);
+  network.statistics.parameters = parameters;
+  return network;
+}
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  Phase 3 with named parameters: as the call above with the parameters that
+  `resolve_detection_parameters(points, np)` resolves (the scale is measured
+  only when `neighbor_radius` is not given).
+
+  \param np optional named parameters: `point_map`, and `neighbor_radius` (omega,
+  default `neighbor_radius_factor` (2.5) times the average spacing).
+*/
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,
+          class NP = CGAL::parameters::Default_named_parameters>
+Feature_curve_network<GeomTraits>
+grow_feature_curves(const PointRange& points, const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                    const std::vector<Feature_type>& features, const NP& np = CGAL::parameters::default_values())
+{
+  return grow_feature_curves<ConcurrencyTag>(points, curvatures, features,
+                                             internal::resolve_for_phase<ConcurrencyTag>(points, np), np);
 }
 
 } // namespace Feature_curves

@@ -1,8 +1,11 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Candidate selection (end of phase 1): thresholds on the dominant curvature.
 #ifndef CGAL_FEATURE_CURVES_SELECT_FEATURE_CANDIDATES_H
 #define CGAL_FEATURE_CURVES_SELECT_FEATURE_CANDIDATES_H
 
+#include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/internal/Resolve_parameters.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/tags.h>
@@ -33,9 +36,9 @@ select_feature_candidates(const std::vector<Principal_curvatures<GeomTraits>>& c
                           double ridge_threshold, double valley_threshold)
 {
   if (!(ridge_threshold > 0))
-    throw Invalid_input_error("ridge_threshold must be positive (or +infinity to find no ridges)");
+    internal::refuse("ridge_threshold must be positive (or +infinity to find no ridges)", ridge_threshold);
   if (!(valley_threshold < 0))
-    throw Invalid_input_error("valley_threshold must be negative (or -infinity to find no valleys)");
+    internal::refuse("valley_threshold must be negative (or -infinity to find no valleys)", valley_threshold);
   std::vector<Feature_type> labels(curvatures.size(), Feature_type::NONE);
   internal::for_each_block<ConcurrencyTag>(curvatures.size(), 16384, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
@@ -46,6 +49,19 @@ select_feature_candidates(const std::vector<Principal_curvatures<GeomTraits>>& c
     }
   });
   return labels;
+}
+
+/*!
+  \ingroup PkgFeatureCurvesAlgorithms
+  The candidates with the thresholds of `resolve_detection_parameters()`:
+  `select_feature_candidates(curvatures, parameters.ridge_threshold, parameters.valley_threshold)`.
+*/
+template <class ConcurrencyTag = CGAL::Sequential_tag, class GeomTraits>
+std::vector<Feature_type> select_feature_candidates(const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                                                    const Detection_parameters& parameters)
+{
+  return select_feature_candidates<ConcurrencyTag>(curvatures, parameters.ridge_threshold,
+                                                   parameters.valley_threshold);
 }
 
 } // namespace Feature_curves

@@ -1,0 +1,358 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Phase 1 on the distinct points: the neighbour graph, the scale of the cloud
+// (average spacing, noise, number of neighbours of the fits), the jets and
+// their orientation.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_CURVATURE_ESTIMATION_H
+#define CGAL_FEATURE_CURVES_INTERNAL_CURVATURE_ESTIMATION_H
+
+#include <CGAL/Feature_curves/Default_parameters.h>
+#include <CGAL/Feature_curves/Detection_parameters.h>
+#include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
+#include <CGAL/Feature_curves/internal/Progress.h>
+#include <CGAL/Feature_curves/internal/Quadric_jet_fitter.h>
+#include <CGAL/Feature_curves/internal/Resolve_parameters.h>
+#include <CGAL/Feature_curves/internal/orient_normals.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+
+// What a jet fit needs: the number of points and the degrees.
+struct Fit_settings
+{
+  std::size_t number_of_neighbors = Default_parameters::number_of_neighbors;
+  std::size_t degree_fitting = Default_parameters::degree_fitting;
+  std::size_t degree_monge = Default_parameters::degree_monge;
+
+  std::size_t points_needed() const { return jet_coefficients(degree_fitting); }
+
+  static Fit_settings from(const Detection_parameters& p)
+  {
+    Fit_settings s;
+    s.number_of_neighbors = p.number_of_neighbors;
+    s.degree_fitting = p.degree_fitting;
+    s.degree_monge = p.degree_monge;
+    return s;
+  }
+};
+
+
+// Turns a Monge form (CGAL's convention: k1 >= k2, positive when the surface
+// bends towards the Monge normal n, (d1, d2, n) direct) into the package's
+// convention with the normal kept as n: curvatures change sign, so the
+// largest of ours is -k2 along d2.  (d2, -d1, n) is direct.
+template <class GeomTraits, class MongeForm>
+Principal_curvatures<GeomTraits> from_monge_form(const MongeForm& m)
+{
+  Principal_curvatures<GeomTraits> c;
+  c.k_max = -m.principal_curvatures(1);
+  c.k_min = -m.principal_curvatures(0);
+  c.d_max = m.minimal_principal_direction();
+  c.d_min = -m.maximal_principal_direction();
+  c.normal = m.normal_direction();
+  c.valid = true;
+  return c;
+}
+
+// The same quantities seen from the opposite normal.
+template <class GeomTraits>
+void flip_orientation(Principal_curvatures<GeomTraits>& c)
+{
+  const auto k_max = c.k_max;
+  c.k_max = -c.k_min;
+  c.k_min = -k_max;
+  std::swap(c.d_max, c.d_min);
+  c.normal = -c.normal;
+}
+
+template <class GeomTraits>
+bool is_finite(const Principal_curvatures<GeomTraits>& c)
+{
+  auto ok = [](const typename GeomTraits::Vector_3& v) {
+    return std::isfinite(CGAL::to_double(v.x())) && std::isfinite(CGAL::to_double(v.y())) &&
+           std::isfinite(CGAL::to_double(v.z()));
+  };
+  return std::isfinite(CGAL::to_double(c.k_max)) && std::isfinite(CGAL::to_double(c.k_min)) &&
+         ok(c.d_max) && ok(c.d_min) && ok(c.normal);
+}
+
+// The package's curvatures from a degree-2 jet (CGAL's convention, normal n
+// kept), as `from_monge_form` does for CGAL's Monge form.
+template <class GeomTraits>
+Principal_curvatures<GeomTraits> from_quadric_jet(const Quadric_jet& jet)
+{
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  auto vector = [](const std::array<double, 3>& v) { return Vector_3(v[0], v[1], v[2]); };
+  Principal_curvatures<GeomTraits> c;
+  c.k_max = -jet.k2;
+  c.k_min = -jet.k1;
+  c.d_max = vector(jet.d2);
+  c.d_min = -vector(jet.d1);
+  c.normal = vector(jet.n);
+  c.valid = true;
+  return c;
+}
+
+// A neighbourhood whose points are (nearly) collinear has no tangent plane.
+// The bound is well above the rounding of the eigenvalues of exactly collinear
+// points (about 1e-9 of the largest), and well below any real strip of a
+// surface (its width would be a thousandth of its length).
+inline bool has_tangent_plane(double pca_largest, double pca_middle)
+{
+  return pca_middle > 1e-6 * pca_largest;
+}
+
+// Fits a jet to the k points of `row` (the point, then its nearest
+// neighbours): the package's own degree-2 fitter by default,
+// `CGAL::Monge_via_jet_fitting` for higher degrees.  `residual` receives the
+// fit's RMS residual (degree 2 only).
+template <class GeomTraits>
+Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std::vector<typename GeomTraits::Point_3>& points,
+                                            std::size_t k, const Fit_settings& settings, double* residual = nullptr)
+{
+  typedef typename GeomTraits::Point_3 Point_3;
+  Principal_curvatures<GeomTraits> c;
+  if (settings.degree_fitting == 2 && settings.degree_monge == 2) {
+    const Quadric_jet jet = fit_quadric_jet(k, [&](std::size_t j) -> const Point_3& { return points[row[j]]; });
+    if (!jet.valid || !has_tangent_plane(jet.pca_largest, jet.pca_middle)) return c;
+    if (residual) *residual = jet.residual;
+    c = from_quadric_jet<GeomTraits>(jet);
+  } else {
+    thread_local std::vector<Point_3> neighborhood;
+    neighborhood.clear();
+    for (std::size_t j = 0; j < k; ++j) neighborhood.push_back(points[row[j]]);
+    CGAL::Monge_via_jet_fitting<GeomTraits> fitter;
+    const auto monge = fitter(neighborhood.begin(), neighborhood.end(), settings.degree_fitting,
+                              settings.degree_monge);
+    if (!has_tangent_plane(CGAL::to_double(fitter.pca_basis(0).first),
+                           CGAL::to_double(fitter.pca_basis(1).first)))
+      return c;
+    c = from_monge_form<GeomTraits>(monge);
+  }
+  if (!is_finite(c)) return Principal_curvatures<GeomTraits>();
+  return c;
+}
+
+// The neighbourhoods of the fits, kept on one side of thin walls when the
+// user gave normals: a neighbour whose normal points more than 120 degrees
+// away from the point's lies on the far side of a plate thinner than the
+// neighbourhood (a CAD part's wall a few spacings thick), and is left out.
+// A fit across both sides sees two sheets and takes their gap for noise and
+// for curvature.  A crease (faces meeting at up to 120 degrees between their
+// normals) keeps both its faces.
+template <class GeomTraits>
+class Same_side_rows
+{
+public:
+  typedef typename GeomTraits::Vector_3 Vector_3;
+
+  // `reference`: one normal per point, or null (rows are then kept whole).
+  explicit Same_side_rows(const std::vector<Vector_3>* reference) : m_reference(reference) {}
+
+  // The row to fit at point i from `row`, its k nearest points (itself
+  // first): `row` when none of them is across a wall, otherwise those on
+  // i's side, copied to `scratch`.  `k` becomes the length of the row
+  // returned.  (Searching further for k points on i's side would double the
+  // cost of phase 1 on such clouds, for fits that half a row already makes.)
+  const std::uint32_t* operator()(std::uint32_t i, const std::uint32_t* row, std::size_t& k,
+                                  std::vector<std::uint32_t>& scratch) const
+  {
+    if (m_reference == nullptr || std::all_of(row, row + k, [&](std::uint32_t j) { return same_side(i, j); }))
+      return row;
+    scratch.clear();
+    std::copy_if(row, row + k, std::back_inserter(scratch), [&](std::uint32_t j) { return same_side(i, j); });
+    k = scratch.size();
+    return scratch.data();
+  }
+
+private:
+  // cos(120 degrees) = -0.5, without a square root: a . b >= -|a| |b| / 2.
+  bool same_side(std::uint32_t i, std::uint32_t j) const
+  {
+    const Vector_3 &a = (*m_reference)[i], &b = (*m_reference)[j];
+    const double dot = CGAL::to_double(a * b);
+    return dot >= 0 || 4 * dot * dot <= CGAL::to_double(a.squared_length() * b.squared_length());
+  }
+
+  const std::vector<Vector_3>* m_reference;
+};
+
+// Fits a jet at every point to its k nearest points: from the rows of
+// `graph` when it holds k, otherwise found again and not stored (a graph of
+// k = 60 on a noisy cloud would take 240 bytes a point).  Normals are left as
+// the fits give them.
+template <class ConcurrencyTag, class GeomTraits>
+bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
+              const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
+              const Same_side_rows<GeomTraits>& same_side, Progress& progress,
+              std::vector<Principal_curvatures<GeomTraits>>& out)
+{
+  out.resize(points.size()); // every entry is written below
+  k = std::min(k, points.size());
+  auto fit = [&](std::uint32_t i, const std::uint32_t* row) {
+    thread_local std::vector<std::uint32_t> scratch;
+    std::size_t kept = k;
+    const std::uint32_t* fitted = same_side(i, row, kept, scratch);
+    // Too few left on its side for a jet: no curvature (as for collinear points).
+    out[i] = kept >= settings.points_needed() ? fit_jet_at<GeomTraits>(fitted, points, kept, settings)
+                                              : Principal_curvatures<GeomTraits>();
+  };
+  if (k > graph.k()) return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit);
+  for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end && progress.advance(); ++i) fit(std::uint32_t(i), graph.neighbors(i));
+  });
+  return !progress.interrupted();
+}
+
+// The noise of the cloud: the median RMS residual of degree-2 fits to the
+// default neighbourhoods of up to 4000 evenly spread points, each scaled for
+// the six fitted coefficients.  On clean surfaces it is the (tiny)
+// third-order misfit; creases are too few to move the median.
+template <class ConcurrencyTag, class GeomTraits>
+double estimate_noise(const std::vector<typename GeomTraits::Point_3>& points,
+                      const Neighbor_graph<GeomTraits>& graph, std::size_t k,
+                      const Same_side_rows<GeomTraits>& same_side)
+{
+  // With six points or fewer the quadric interpolates: nothing measures noise.
+  if (k <= 6) return 0;
+  Fit_settings quadric;
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 4000);
+  std::vector<double> residuals((points.size() + step - 1) / step, -1.0); // sample s is point s * step; -1: no fit
+  for_each_block<ConcurrencyTag>(residuals.size(), 64, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t s = begin; s < end; ++s) {
+      thread_local std::vector<std::uint32_t> scratch;
+      std::size_t kept = k;
+      const std::uint32_t* row = same_side(std::uint32_t(s * step), graph.neighbors(s * step), kept, scratch);
+      if (kept <= 6) continue;
+      fit_jet_at<GeomTraits>(row, points, kept, quadric, &residuals[s]);
+      if (residuals[s] >= 0) residuals[s] *= std::sqrt(double(kept) / double(kept - 6));
+    }
+  });
+  residuals.erase(std::remove_if(residuals.begin(), residuals.end(), [](double r) { return !(r >= 0); }),
+                  residuals.end());
+  if (residuals.empty()) return 0;
+  std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+  return residuals[residuals.size() / 2];
+}
+
+// Orients the normals of `curvatures`: along `reference` normals when given
+// (one per point), otherwise along a minimum spanning tree of `graph`.
+template <class ConcurrencyTag, class GeomTraits>
+void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
+                       const Neighbor_graph<GeomTraits>& graph,
+                       const std::vector<typename GeomTraits::Vector_3>* reference,
+                       std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+{
+  if (reference != nullptr) {
+    for_each_block<ConcurrencyTag>(curvatures.size(), 16384, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        if (curvatures[i].valid && curvatures[i].normal * (*reference)[i] < 0) flip_orientation(curvatures[i]);
+    });
+    return;
+  }
+  const typename GeomTraits::Vector_3 none(0, 0, 0);
+  auto normal_of = [&](std::size_t i) -> const typename GeomTraits::Vector_3& {
+    return curvatures[i].valid ? curvatures[i].normal : none;
+  };
+  const std::vector<signed char> sign = orient_normals_along_mst<ConcurrencyTag>(points, graph, normal_of);
+  for_each_block<ConcurrencyTag>(curvatures.size(), 16384, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      if (sign[i] < 0) flip_orientation(curvatures[i]);
+  });
+}
+
+
+// The first steps of phase 1: the neighbour graph, the average spacing, the
+// noise and the number of neighbours of the fits, into `p` (whose k is the
+// user's when `adaptive` is false).
+template <class ConcurrencyTag, class GeomTraits>
+bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
+                   const Same_side_rows<GeomTraits>& same_side, Progress& progress,
+                   Neighbor_graph<GeomTraits>& graph, Detection_parameters& p)
+{
+  const std::size_t first_k = adaptive ? Default_parameters::number_of_neighbors : p.number_of_neighbors;
+  if (!graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress)) return false;
+  p.scale_neighbors = graph.k();
+  p.average_spacing = CGAL::to_double(graph.template average_spacing<ConcurrencyTag>(points));
+  p.noise = estimate_noise<ConcurrencyTag>(points, graph, std::min(first_k, graph.k()), same_side);
+  p.number_of_neighbors =
+    std::min(adapted_neighbors(adaptive, p.number_of_neighbors, p.noise, p.average_spacing), points.size());
+  return true;
+}
+
+// The jets of every point, oriented: the fits of `fit`, the orientation
+// along the normals of `reference` or along the neighbour graph.
+template <class ConcurrencyTag, class GeomTraits>
+bool fit_oriented_jets(const std::vector<typename GeomTraits::Point_3>& points,
+                       const Neighbor_graph<GeomTraits>& graph, const Fit_settings& fit,
+                       const std::vector<typename GeomTraits::Vector_3>* reference,
+                       const Same_side_rows<GeomTraits>& same_side, Progress& progress,
+                       std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+{
+  if (!fit_jets<ConcurrencyTag>(points, graph, fit.number_of_neighbors, fit, same_side, progress, curvatures))
+    return false;
+  orient_curvatures<ConcurrencyTag>(points, graph, reference, curvatures);
+  return true;
+}
+
+// Phase 1 from the named parameters: the scale measured, then the jets.
+// The progress covers [begin, end) of the run.
+template <class ConcurrencyTag, class GeomTraits>
+bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
+                         const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
+                         double begin, double end, Detection_parameters& p,
+                         std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+{
+  const std::size_t n = points.size();
+  const double span = end - begin;
+  progress.start_step(n, begin, begin + 0.3 * span);
+  // The curvature array (96 bytes a point, constructed by one thread) is
+  // made while the neighbour graph is built.
+  bool measured = false;
+  const Same_side_rows<GeomTraits> same_side(reference);
+  Neighbor_graph<GeomTraits> graph;
+  run_together<ConcurrencyTag>(
+    [&] { measured = measure_scale<ConcurrencyTag>(points, adaptive, same_side, progress, graph, p); },
+    [&] { curvatures.resize(n); });
+  if (!measured) return false;
+  progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
+  if (!fit_oriented_jets<ConcurrencyTag>(points, graph, Fit_settings::from(p), reference, same_side, progress,
+                                         curvatures))
+    return false;
+  return progress.report(end);
+}
+
+// Phase 1 from resolved parameters: the graph of `p.scale_neighbors`, the
+// jets of `p.number_of_neighbors`, as estimate_curvatures() makes them.
+template <class ConcurrencyTag, class GeomTraits>
+bool fit_curvatures(const std::vector<typename GeomTraits::Point_3>& points, const Detection_parameters& p,
+                    const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
+                    std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+{
+  const std::size_t n = points.size();
+  progress.start_step(n, 0.0, 0.3);
+  const Same_side_rows<GeomTraits> same_side(reference);
+  Neighbor_graph<GeomTraits> graph;
+  if (!graph.template build<ConcurrencyTag>(points, p.scale_neighbors, progress)) return false;
+  curvatures.resize(n);
+  progress.start_step(n, 0.3, 0.95);
+  if (!fit_oriented_jets<ConcurrencyTag>(points, graph, Fit_settings::from(p), reference, same_side, progress,
+                                         curvatures))
+    return false;
+  return progress.report(1.0);
+}
+
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_CURVATURE_ESTIMATION_H
