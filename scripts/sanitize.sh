@@ -36,6 +36,7 @@ symbolizer=$(command -v llvm-symbolizer || ls /usr/bin/llvm-symbolizer-* 2>/dev/
 [ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH="$symbolizer"
 
 cd "$build"
+export FEATURE_CURVES_REQUIRE_MODELS=1
 status=0
 ctest --output-on-failure --parallel "$jobs" --timeout 900 "$@" || status=$?
 end=$(date +%s)

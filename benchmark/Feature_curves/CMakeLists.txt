@@ -22,6 +22,16 @@ if(FEATURE_CURVES_BUILD_TESTS)
            COMMAND evaluate_accuracy --quick --min-f1 0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/accuracy_quick)
   set_tests_properties(evaluate_accuracy_quick PROPERTIES TIMEOUT 300)
 
+  # The metrics and shapes of the evaluation, against hand-worked answers.
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(test_evaluation_metrics tests/test_evaluation_metrics.cpp)
+  target_include_directories(test_evaluation_metrics PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PROJECT_SOURCE_DIR}/test/Feature_curves/support)
+  target_link_libraries(test_evaluation_metrics PRIVATE Feature_curves::Feature_curves GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_evaluation_metrics PRIVATE FEATURE_CURVES_MODELS_DIR="${FEATURE_CURVES_MODELS_DIR}")
+  gtest_discover_tests(test_evaluation_metrics DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
   # compare_parametric.py (the paired differences that scripts/run_draws.sh
   # tabulates) on hand-made CSV files whose means and standard errors are
   # worked out by hand: two draws of fandisk (+0.01 and -0.03: -0.0100 ±

@@ -1,8 +1,9 @@
 // Tests of the accuracy metrics of the evaluation harness
 // (benchmark/Feature_curves/evaluation/metrics.h), on layouts whose scores are
 // known by hand, and sanity checks of its synthetic shapes.
-#include "../../benchmark/Feature_curves/evaluation/metrics.h"
-#include "../../benchmark/Feature_curves/evaluation/shapes.h"
+#include "evaluation/metrics.h"
+#include "evaluation/shapes.h"
+#include "models.h"
 
 #include <gtest/gtest.h>
 
@@ -560,9 +561,8 @@ TEST(EvaluationShapes, ParallelRidgesFollowTheProfile)
 
 TEST(EvaluationShapes, FandiskCreases)
 {
-  const std::string file = std::string(FEATURE_CURVES_MODELS_DIR) + "/fandisk.off";
-  std::ifstream probe(file);
-  if (!probe) GTEST_SKIP() << file << " is absent (run scripts/setup.sh)";
+  const std::string file = feature_curves_testing::model_path("fandisk.off");
+  FEATURE_CURVES_NEED_MODEL(file);
   const Shape shape = fandisk(file, 5000, 4);
   EXPECT_EQ(shape.points.size(), 5000u);
   EXPECT_FALSE(shape.truth.junctions.empty());
