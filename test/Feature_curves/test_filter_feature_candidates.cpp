@@ -397,7 +397,7 @@ struct Record
 {
   std::atomic<std::size_t> calls{0};
   std::mutex mutex;
-  std::vector<std::vector<std::uint32_t>> member_lists;
+  std::vector<std::vector<Point_3>> member_lists; // the positions of the members, sorted
   double radius = 0, ratio = 0, threshold = 0, neighbor_radius = 0;
 };
 
@@ -411,7 +411,8 @@ struct Counting_policy
     ++record->calls;
     {
       std::lock_guard<std::mutex> lock(record->mutex);
-      std::vector<std::uint32_t> members = candidates.members();
+      std::vector<Point_3> members;
+      for (std::uint32_t j : candidates.members()) members.push_back(candidates.point(j));
       std::sort(members.begin(), members.end());
       if (std::find(record->member_lists.begin(), record->member_lists.end(), members) ==
           record->member_lists.end())
@@ -442,8 +443,13 @@ TEST(FilterFeatureCandidates, UsesAUserWrittenCountingPolicy)
                             FCP::ellipsoid_ratio(0.3), FCP::correlation_threshold(0.55),
                             FCP::neighborhood_policy(policy)));
   EXPECT_EQ(policy.record->calls.load(), ridges.size() + valleys.size());
-  std::vector<std::uint32_t> ridge_members(ridges.begin(), ridges.end()),
-    valley_members(valleys.begin(), valleys.end());
+  // The members are indices of the package's order of the points: the
+  // policy sees the candidates of each type, wherever they lie in the input.
+  std::vector<Point_3> ridge_members, valley_members;
+  for (auto i : ridges) ridge_members.push_back(l.points[i]);
+  for (auto i : valleys) valley_members.push_back(l.points[i]);
+  std::sort(ridge_members.begin(), ridge_members.end());
+  std::sort(valley_members.begin(), valley_members.end());
   ASSERT_EQ(policy.record->member_lists.size(), 2u);
   EXPECT_EQ(policy.record->member_lists[0], ridge_members);
   EXPECT_EQ(policy.record->member_lists[1], valley_members);

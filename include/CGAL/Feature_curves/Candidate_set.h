@@ -15,7 +15,9 @@ namespace Feature_curves {
   \ingroup PkgFeatureCurvesRef
   The candidates of one type (ridges or valleys) and the parameters of phase 2,
   as a `CorrelationNeighborhood` policy queries them.  Indices are those of the
-  input points.
+  distinct points in the order in which the package processes them (exact
+  duplicates merged, spatially sorted), not those of the user's range: a
+  policy reads positions and curvatures through `point()` and `curvatures()`.
 */
 template <class GeomTraits>
 class Candidate_set

@@ -897,6 +897,9 @@ chain_feature_curves(const PointRange& points, const std::vector<Feature_type>& 
   `resolve_detection_parameters(points, np)` resolves (the scale is measured
   only when `neighbor_radius` is not given).
 
+  \param points the input points
+  \param candidates the output of `select_feature_candidates()` on `points`
+  \param curves the output of `grow_feature_curves()`
   \param np optional named parameters: `point_map`, `neighbor_radius`,
   `maximum_gap_length`, `gap_cone_angle`, `join_t_junctions`,
   `minimum_curve_length`, as in `detect_feature_curves()`.

@@ -144,6 +144,9 @@ filter_feature_candidates(const PointRange& points, const std::vector<Principal_
   `resolve_detection_parameters(points, np)` resolves (the scale is measured
   only when `neighbor_radius` is not given).
 
+  \param points the input points
+  \param curvatures the output of `compute_principal_curvatures()` on `points`
+  \param candidates the output of `select_feature_candidates()`
   \param np optional named parameters: those of the call above, and
   \cgalNamedParamsBegin
     \cgalParamNBegin{neighbor_radius}

@@ -282,6 +282,9 @@ grow_feature_curves(const PointRange& points, const std::vector<Principal_curvat
   `resolve_detection_parameters(points, np)` resolves (the scale is measured
   only when `neighbor_radius` is not given).
 
+  \param points the input points
+  \param curvatures the output of `compute_principal_curvatures()`
+  \param features the output of `filter_feature_candidates()`
   \param np optional named parameters: `point_map`, and `neighbor_radius` (omega,
   default `neighbor_radius_factor` (2.5) times the average spacing).
 */
