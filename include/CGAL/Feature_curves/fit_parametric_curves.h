@@ -7,7 +7,7 @@
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
 #include <CGAL/Feature_curves/internal/Parameter_value.h>
-#include <CGAL/Feature_curves/internal/Parametric_fitting.h>
+#include <CGAL/Feature_curves/internal/parametric/Network_fit.h>
 #include <CGAL/Feature_curves/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
