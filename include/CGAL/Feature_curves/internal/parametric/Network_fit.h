@@ -17,14 +17,13 @@
 #include <array>
 #include <cstddef>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Feature_curves {
 namespace internal {
 namespace parametric {
-
-// The whole network.
 
 struct Fitted_network
 {
@@ -33,16 +32,11 @@ struct Fitted_network
   std::vector<char> tangent; // per junction: a split where the curvature changes
 };
 
-inline std::array<double, 3> key(const V3& p) { return {p.x(), p.y(), p.z()}; }
+inline bool is_closed(const std::vector<V3>& p) { return p.size() >= 3 && p.front() == p.back(); }
 
-// Fits the polylines (each with at least two distinct vertices, consecutive
-// duplicates allowed).  Polyline ends that are the identical point become one
-// junction, and so do the corners where a polyline is split; the junctions
-// are then re-estimated from the fitted segments and every segment's ends
-// moved onto them, so that the segments of one junction share its point.
-inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, const Fitting_settings& settings)
+// The polylines without their consecutive duplicate vertices.
+inline std::vector<std::vector<V3>> without_repeated_vertices(const std::vector<std::vector<V3>>& input)
 {
-  Fitted_network result;
   std::vector<std::vector<V3>> polylines;
   for (const std::vector<V3>& raw : input) {
     std::vector<V3> p;
@@ -50,129 +44,154 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
       if (p.empty() || !(v == p.back())) p.push_back(v);
     polylines.push_back(std::move(p));
   }
-  auto closed = [](const std::vector<V3>& p) { return p.size() >= 3 && p.front() == p.back(); };
+  return polylines;
+}
 
-  // Ends of polylines: a point is a junction when two ends are at it (a
-  // closed loop's two ends count once).
-  std::map<std::array<double, 3>, std::size_t> ends;
-  for (const std::vector<V3>& p : polylines) {
-    ++ends[key(p.front())];
-    if (!closed(p)) ++ends[key(p.back())];
-  }
-  std::map<std::array<double, 3>, std::size_t> junction_id;
-  auto junction_at = [&](const V3& p) -> std::size_t {
-    const auto e = ends.find(key(p));
-    if (e == ends.end() || e->second < 2) return none;
-    const auto found = junction_id.find(key(p));
-    if (found != junction_id.end()) return found->second;
-    junction_id.emplace(key(p), result.junctions.size());
-    result.junctions.push_back(p);
-    result.tangent.push_back(0);
-    return result.junctions.size() - 1;
-  };
-  for (const std::vector<V3>& p : polylines) {
-    junction_at(p.front());
-    junction_at(p.back());
-  }
-  auto new_junction = [&](const V3& p, bool tangent) {
-    result.junctions.push_back(p);
-    result.tangent.resize(result.junctions.size(), 0);
-    result.tangent.back() = tangent;
-    return result.junctions.size() - 1;
-  };
-
-  std::vector<Polyline_jitter> jitter;
+// The junctions of a network as its polylines are fitted.  A point where two
+// polyline ends are (a closed loop's two ends count once) is a junction, one
+// for all the ends there, numbered in the order of the polylines; the
+// corners and splits found along the polylines are added after them.
+class Network_junctions
+{
+public:
+  Network_junctions(const std::vector<std::vector<V3>>& polylines, Fitted_network& network) : network_(network)
   {
-    std::vector<std::vector<V3>> vertices; // a closed loop's last vertex not repeated
-    std::vector<char> cyclic;
     for (const std::vector<V3>& p : polylines) {
-      vertices.push_back(closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p);
-      cyclic.push_back(closed(p));
+      ++ends_[key(p.front())];
+      if (!is_closed(p)) ++ends_[key(p.back())];
     }
-    jitter = fitting_jitter(vertices, cyclic);
-  }
-
-  for (std::size_t k = 0; k < polylines.size(); ++k) {
-    const std::vector<V3>& p = polylines[k];
-    const Fitting_settings s = polyline_settings(settings, jitter[k]);
-    std::vector<char> smooth;
-    if (!closed(p)) {
-      // A polyline that is one line or one arc has no corner worth the name.
-      Piece whole;
-      whole.points = p;
-      whole.fixed_source = junction_at(p.front()) != none;
-      whole.fixed_target = junction_at(p.back()) != none;
-      Fitted_segment simple;
-      std::vector<std::size_t> breaks;
-      if (!fit_line_piece(whole, s, simple) && !fit_arc_piece(whole, false, s, simple))
-        breaks = find_corners(p, false, s);
-      std::vector<char> corner(breaks.size(), 1), fixed(breaks.size(), 1);
-      breaks.insert(breaks.begin(), 0);
-      breaks.push_back(p.size() - 1);
-      corner.insert(corner.begin(), 0);
-      corner.push_back(0);
-      fixed.insert(fixed.begin(), junction_at(p.front()) != none);
-      fixed.push_back(junction_at(p.back()) != none);
-      std::vector<Fitted_segment> fitted = fit_between_breaks(p, false, breaks, corner, fixed, smooth, k, s);
-      std::vector<std::size_t> ids(breaks.size());
-      ids.front() = junction_at(p.front());
-      ids.back() = junction_at(p.back());
-      for (std::size_t b = 1; b + 1 < breaks.size(); ++b) ids[b] = new_junction(p[breaks[b]], smooth[b]);
-      for (std::size_t b = 0; b < fitted.size(); ++b) {
-        fitted[b].source_junction = ids[b];
-        fitted[b].target_junction = ids[b + 1];
-        result.segments.push_back(std::move(fitted[b]));
-      }
-      continue;
-    }
-    // A closed loop: a full circle when it is one and nothing else ends on it.
-    const std::vector<V3> loop(p.begin(), p.end() - 1);
-    const std::size_t front_junction = junction_at(p.front());
-    if (front_junction == none) {
-      Fitted_segment circle;
-      circle.polyline = k;
-      circle.points = loop;
-      Piece piece;
-      piece.points = loop;
-      if (fit_arc_piece(piece, true, s, circle)) {
-        result.segments.push_back(std::move(circle));
-        continue;
-      }
-    }
-    // Otherwise it opens at its corners, at its first vertex if other curves
-    // end there, and at two vertices at least (the second the farthest from
-    // the first).
-    std::vector<std::size_t> breaks = find_corners(loop, true, s);
-    std::vector<char> corner(breaks.size(), 1);
-    if (front_junction != none && std::find(breaks.begin(), breaks.end(), 0) == breaks.end()) {
-      breaks.insert(breaks.begin(), 0);
-      corner.insert(corner.begin(), 0);
-    }
-    if (breaks.empty()) {
-      breaks.push_back(0);
-      corner.push_back(0);
-    }
-    if (breaks.size() == 1) {
-      std::size_t far = breaks[0];
-      for (std::size_t i = 0; i < loop.size(); ++i)
-        if ((loop[i] - loop[breaks[0]]).norm() > (loop[far] - loop[breaks[0]]).norm()) far = i;
-      const bool after = far > breaks[0];
-      breaks.insert(after ? breaks.end() : breaks.begin(), far);
-      corner.insert(after ? corner.end() : corner.begin(), 0);
-    }
-    std::vector<char> fixed(breaks.size(), 1);
-    std::vector<Fitted_segment> fitted = fit_between_breaks(loop, true, breaks, corner, fixed, smooth, k, s);
-    std::vector<std::size_t> ids;
-    for (std::size_t b = 0; b < breaks.size(); ++b)
-      ids.push_back(breaks[b] == 0 && front_junction != none ? front_junction : new_junction(loop[breaks[b]], smooth[b]));
-    for (std::size_t b = 0; b < fitted.size(); ++b) {
-      fitted[b].source_junction = ids[b];
-      fitted[b].target_junction = ids[(b + 1) % breaks.size()];
-      result.segments.push_back(std::move(fitted[b]));
+    for (const std::vector<V3>& p : polylines) {
+      at(p.front());
+      at(p.back());
     }
   }
 
-  // Junctions re-estimated from the fitted primitives.
+  // The junction of polyline ends at p, or `none`.
+  std::size_t at(const V3& p)
+  {
+    const auto e = ends_.find(key(p));
+    if (e == ends_.end() || e->second < 2) return none;
+    const auto found = id_.find(key(p));
+    if (found != id_.end()) return found->second;
+    id_.emplace(key(p), network_.junctions.size());
+    return add(p, false);
+  }
+
+  // A new junction at p, `tangent` when it is a split where the curvature changes.
+  std::size_t add(const V3& p, bool tangent)
+  {
+    network_.junctions.push_back(p);
+    network_.tangent.push_back(tangent);
+    return network_.junctions.size() - 1;
+  }
+
+private:
+  typedef std::array<double, 3> Key;
+  static Key key(const V3& p) { return {p.x(), p.y(), p.z()}; }
+
+  Fitted_network& network_;
+  std::map<Key, std::size_t> ends_;
+  std::map<Key, std::size_t> id_;
+};
+
+// The jitter of each polyline (fitting_jitter), a closed loop's last vertex
+// not repeated.
+inline std::vector<Polyline_jitter> network_jitter(const std::vector<std::vector<V3>>& polylines)
+{
+  std::vector<std::vector<V3>> vertices;
+  std::vector<char> cyclic;
+  for (const std::vector<V3>& p : polylines) {
+    vertices.push_back(is_closed(p) ? std::vector<V3>(p.begin(), p.end() - 1) : p);
+    cyclic.push_back(is_closed(p));
+  }
+  return fitting_jitter(vertices, cyclic);
+}
+
+// An open polyline: split at its corners, unless it is one line or one arc
+// as a whole (it then has no corner worth the name), and fitted between its
+// breaks; the breaks along it become new junctions.
+inline void fit_open_polyline(const std::vector<V3>& p, std::size_t k, const Fitting_settings& s,
+                              Network_junctions& junctions, Fitted_network& result)
+{
+  const std::size_t front = junctions.at(p.front()), back = junctions.at(p.back());
+  Piece whole;
+  whole.points = p;
+  whole.fixed_source = front != none;
+  whole.fixed_target = back != none;
+  Fitted_segment simple;
+  Breaks breaks;
+  if (!fit_line_piece(whole, s, simple) && !fit_arc_piece(whole, false, s, simple))
+    for (std::size_t corner : find_corners(p, false, s)) breaks.push_back(Break{corner, true, true, false});
+  breaks.insert(breaks.begin(), Break{0, false, front != none, false});
+  breaks.push_back(Break{p.size() - 1, false, back != none, false});
+  std::vector<Fitted_segment> fitted = fit_between_breaks(p, false, breaks, k, s);
+  std::vector<std::size_t> ids(breaks.size());
+  ids.front() = front;
+  ids.back() = back;
+  for (std::size_t b = 1; b + 1 < breaks.size(); ++b) ids[b] = junctions.add(p[breaks[b].vertex], breaks[b].smooth);
+  for (std::size_t b = 0; b < fitted.size(); ++b) {
+    fitted[b].source_junction = ids[b];
+    fitted[b].target_junction = ids[b + 1];
+    result.segments.push_back(std::move(fitted[b]));
+  }
+}
+
+// The breaks where a closed loop of vertices `loop` opens: its corners, its
+// first vertex if a junction is there, and two breaks at least (the second
+// at the vertex farthest from the first), every one a junction.
+inline Breaks loop_openings(const std::vector<V3>& loop, bool junction_at_front, const Fitting_settings& s)
+{
+  Breaks breaks;
+  for (std::size_t corner : find_corners(loop, true, s)) breaks.push_back(Break{corner, true, true, false});
+  const auto at_front = [](const Break& b) { return b.vertex == 0; };
+  if (junction_at_front && std::find_if(breaks.begin(), breaks.end(), at_front) == breaks.end())
+    breaks.insert(breaks.begin(), Break{0, false, true, false});
+  if (breaks.empty()) breaks.push_back(Break{0, false, true, false});
+  if (breaks.size() == 1) {
+    std::size_t far = breaks[0].vertex;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      if ((loop[i] - loop[breaks[0].vertex]).norm() > (loop[far] - loop[breaks[0].vertex]).norm()) far = i;
+    const bool after = far > breaks[0].vertex;
+    breaks.insert(after ? breaks.end() : breaks.begin(), Break{far, false, true, false});
+  }
+  return breaks;
+}
+
+// A closed polyline: a full circle when it is one and nothing else ends on
+// it; otherwise opened (loop_openings) and fitted between its breaks.
+inline void fit_closed_polyline(const std::vector<V3>& p, std::size_t k, const Fitting_settings& s,
+                                Network_junctions& junctions, Fitted_network& result)
+{
+  const std::vector<V3> loop(p.begin(), p.end() - 1);
+  const std::size_t front = junctions.at(p.front());
+  if (front == none) {
+    Fitted_segment circle;
+    circle.polyline = k;
+    circle.points = loop;
+    Piece piece;
+    piece.points = loop;
+    if (fit_arc_piece(piece, true, s, circle)) {
+      result.segments.push_back(std::move(circle));
+      return;
+    }
+  }
+  Breaks breaks = loop_openings(loop, front != none, s);
+  std::vector<Fitted_segment> fitted = fit_between_breaks(loop, true, breaks, k, s);
+  std::vector<std::size_t> ids;
+  for (const Break& b : breaks)
+    ids.push_back(b.vertex == 0 && front != none ? front : junctions.add(loop[b.vertex], b.smooth));
+  for (std::size_t b = 0; b < fitted.size(); ++b) {
+    fitted[b].source_junction = ids[b];
+    fitted[b].target_junction = ids[(b + 1) % breaks.size()];
+    result.segments.push_back(std::move(fitted[b]));
+  }
+}
+
+// Each junction re-estimated from the fitted primitives that meet there
+// (meeting_point); a split where the curvature changes, between two
+// segments, at their tangent point when that is near.
+inline void place_junctions(Fitted_network& result, const Fitting_settings& settings)
+{
   std::vector<std::vector<const Fitted_segment*>> incident(result.junctions.size());
   for (const Fitted_segment& f : result.segments) {
     if (f.source_junction != none) incident[f.source_junction].push_back(&f);
@@ -188,15 +207,42 @@ inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, con
       moved[j] = x;
   }
   result.junctions = moved;
+}
+
+// The ends of every segment moved onto its junctions (move_ends, with the
+// jitter of its polyline), then its error measured both ways: from the
+// vertices (outliers excepted) to it, and from it to the polyline of the
+// vertices.
+inline void move_segment_ends(Fitted_network& result, const Fitting_settings& settings,
+                              const std::vector<Polyline_jitter>& jitter)
+{
   for (Fitted_segment& f : result.segments) {
     const V3 source = f.source_junction != none ? result.junctions[f.source_junction] : f.primitive.source;
     const V3 target = f.target_junction != none ? result.junctions[f.target_junction] : f.primitive.target;
     move_ends(f, source, target, polyline_settings(settings, jitter[f.polyline]));
-    // The error of the final segment, both ways: from the vertices (outliers
-    // excepted) to it, and from it to the polyline of the vertices.
     const bool full_circle = f.primitive.kind == Kind::arc && f.primitive.source == f.primitive.target;
     f.error = two_sided_error(f.primitive, f.points, f.inlier, full_circle, settings.spacing);
   }
+}
+
+// Fits the polylines (each with at least two distinct vertices, consecutive
+// duplicates allowed).  Polyline ends that are the identical point become one
+// junction, and so do the corners where a polyline is split; the junctions
+// are then re-estimated from the fitted segments and every segment's ends
+// moved onto them, so that the segments of one junction share its point.
+inline Fitted_network fit_network(const std::vector<std::vector<V3>>& input, const Fitting_settings& settings)
+{
+  Fitted_network result;
+  const std::vector<std::vector<V3>> polylines = without_repeated_vertices(input);
+  Network_junctions junctions(polylines, result);
+  const std::vector<Polyline_jitter> jitter = network_jitter(polylines);
+  for (std::size_t k = 0; k < polylines.size(); ++k) {
+    const Fitting_settings s = polyline_settings(settings, jitter[k]);
+    if (is_closed(polylines[k])) fit_closed_polyline(polylines[k], k, s, junctions, result);
+    else fit_open_polyline(polylines[k], k, s, junctions, result);
+  }
+  place_junctions(result, settings);
+  move_segment_ends(result, settings, jitter);
   return result;
 }
 

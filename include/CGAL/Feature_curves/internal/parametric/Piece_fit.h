@@ -22,6 +22,19 @@ namespace Feature_curves {
 namespace internal {
 namespace parametric {
 
+// Keeps a fit in `out`: the primitive, the inliers, outliers and root mean
+// square distance of its robust fit, its error both ways, and whether it is
+// accepted.
+inline void keep_fit(const Primitive& c, const Robust_fit& r, double error, bool accepted, Fitted_segment& out)
+{
+  out.primitive = c;
+  out.inlier = r.inlier;
+  out.outliers = r.outliers;
+  out.error = error;
+  out.rms = r.rms;
+  out.accepted = accepted;
+}
+
 inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted_segment& out)
 {
   const std::vector<V3>& p = piece.points;
@@ -36,12 +49,7 @@ inline bool fit_line_piece(const Piece& piece, const Fitting_settings& s, Fitted
   // The segment, not only its line, is to follow the points (no hook beyond an end).
   const double error = two_sided_error(c, p, r.inlier, false, s.spacing);
   if (!(error <= s.tolerance)) return false;
-  out.primitive = c;
-  out.inlier = r.inlier;
-  out.outliers = r.outliers;
-  out.error = error;
-  out.rms = r.rms;
-  out.accepted = true;
+  keep_fit(c, r, error, true, out);
   return true;
 }
 
@@ -70,12 +78,7 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
   // The arc, not only its circle, is to follow the points.
   const double error = two_sided_error(a, p, r.inlier, closed, s.spacing);
   if (!(error <= s.tolerance)) return false;
-  out.primitive = a;
-  out.inlier = r.inlier;
-  out.outliers = r.outliers;
-  out.error = error;
-  out.rms = r.rms;
-  out.accepted = true;
+  keep_fit(a, r, error, true, out);
   return true;
 }
 
@@ -123,12 +126,7 @@ inline Spline_candidate fit_spline(const std::vector<V3>& p, std::size_t m, cons
 
 inline void keep_spline(const Spline_candidate& c, Fitted_segment& out)
 {
-  out.primitive = c.curve;
-  out.inlier = c.fit.inlier;
-  out.outliers = c.fit.outliers;
-  out.error = c.fit.error;
-  out.rms = c.fit.rms;
-  out.accepted = c.fit.accepted;
+  keep_fit(c.curve, c.fit, c.fit.error, c.fit.accepted, out);
 }
 
 inline void fit_spline_piece(const std::vector<V3>& p, const Fitting_settings& s, Fitted_segment& out)
