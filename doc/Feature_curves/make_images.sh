@@ -53,6 +53,15 @@ feature_curves "$models/fandisk.off" --quiet --render phases.png --render-points
     --view 300,30 --render-size 500
 # [phases]
 
+# The lines, arcs and B-splines fitted to fandisk's curves and sampled back;
+# the example fit_parametric_curves writes them with their types.
+# [parametric]
+fit_parametric_curves "$models/fandisk.off" fandisk_parametric
+feature_curves "$models/fandisk.off" --quiet --render parametric.png \
+    --render-curves fandisk_parametric.polylines.txt --render-curve-types fandisk_parametric.types \
+    --view 300,30 --view 30,30 --render-size 500
+# [parametric]
+
 # Only the pictures are kept in the source tree.
 if [ "$out" = "$here/doc/Feature_curves/images" ]; then
   rm -f -- *.polylines.txt *.types *.ply *.obj *.json

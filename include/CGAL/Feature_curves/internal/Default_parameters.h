@@ -76,6 +76,26 @@ double neighbor_radius(const NP& np, double average_spacing, double neighbors_ra
   return kappa * average_spacing * std::sqrt(std::max(1.0, neighbors_ratio));
 }
 
+// ---------------------------------------------------------------------------
+// fit_parametric_curves(): the defaults of its named parameters, and the
+// window of its corners.  Lengths are in average spacings s.
+struct Fitting_defaults
+{
+  // The largest distance, both ways, between a fitted segment and its piece
+  // of polyline: the accuracy of the vertices of detect_feature_curves()
+  // (within 2 s of the crease).  It must exceed about three times the noise
+  // of the vertices, or the fit follows the noise with B-splines.
+  static constexpr double fitting_tolerance = 2.0;
+  // The turn, in degrees, above which a polyline is split at a corner.
+  static constexpr double corner_angle = 45.0;
+  // The most control points of a fitted B-spline.
+  static constexpr int maximum_control_points = 50;
+  // The arc length before and after a vertex over which its turn is
+  // measured (or three times the median edge of the polyline, if longer).
+  static constexpr double corner_window = 4.0;
+};
+// ---------------------------------------------------------------------------
+
 } // namespace internal
 } // namespace Feature_curves
 } // namespace CGAL
