@@ -22,10 +22,9 @@ namespace parametric {
 // windows wrap around.  On an open polyline a vertex nearer than a window to
 // an end is a corner too when the leg to that end has `end_leg_edges` edges
 // and `end_leg_share` of a window at least (the chord to the end vertex is
-// then that side's direction): the detector's polylines often turn into a
-// junction a few sparse vertices before their end (on fandisk at 0.3% noise,
-// a right angle 12 s from the end with 5 s edges, which a spline then
-// rounded 3 s off the crease).
+// then that side's direction): a polyline that turns into a junction a few
+// sparse vertices before its end is split there, rather than rounded off by
+// a spline.
 constexpr std::size_t end_leg_edges = 2;
 constexpr double end_leg_share = 0.3;
 

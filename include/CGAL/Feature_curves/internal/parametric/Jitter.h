@@ -82,8 +82,8 @@ inline Fitting_settings polyline_settings(const Fitting_settings& network, const
 // The jitter again, from the distance of each vertex to the parabola fitted
 // (least squares, chord-length parameters) through its two neighbours on
 // either side, across the parabola's tangent: free of the curvature term,
-// which sparse vertices make large (edges of 10 s on a radius of 50 s add
-// 1 s), so that the test of lack of fit does not take the bend of a curve for
+// h^2 / (2 R) for edges h on a radius R, which sparse vertices make large,
+// so that the test of lack of fit does not take the bend of a curve for
 // jitter.  With evenly spaced vertices the prediction at the vertex is
 // 2/3 (p[i-1] + p[i+1]) - 1/6 (p[i-2] + p[i+2]), its error of variance
 // 35/18 sigma^2 per coordinate, and the distance has a median of 1.642 sigma.
@@ -120,13 +120,13 @@ inline Polyline_jitter polyline_jitter(const std::vector<V3>& p, bool cyclic)
 }
 
 // The jitter each polyline of a network is fitted with.  A median of a few
-// distances says little (a short polyline of sparse vertices that turns at a
-// junction took its bend for noise, and its spline got too few control
-// points), so a polyline of fewer than `own_jitter_vertices` vertices takes
+// distances says little (a short polyline of sparse vertices that bends
+// takes its bend for noise), so a polyline of fewer than
+// `own_jitter_vertices` vertices takes
 // the estimates of the whole network, from the distances at the vertices of
 // all its polylines: the noise of the cloud, which they share.  Longer
-// polylines keep their own, for the noise of the detected curves varies
-// along a shape (the graded cylinder's).  A closed polyline (`cyclic`) comes
+// polylines keep their own, for the noise of the detected curves may vary
+// along a shape.  A closed polyline (`cyclic`) comes
 // without its last vertex, which repeats the first.
 constexpr std::size_t own_jitter_vertices = 20;
 

@@ -202,18 +202,16 @@ inline void place_ends(Fitted_segment& f, const V3& source, const V3& target, co
 // A line or an arc whose ends move to junctions off its line or circle (the
 // detector's junction vertex off the crease, or two junctions merged into
 // one) pivots or slides away from its vertices, which no longer tell where
-// it lies: on a noisy ABC cloud (00007043) a line 100 s long slid 2 s off
-// its crease to meet its junctions.  And a line fitted to a bowed crease
-// passes through the middle of its bow, within the floor of the test of lack
-// of fit, but once its ends are at the junctions it is the chord of the bow,
-// off the middle vertices by the whole sagitta (fandisk at 0.6% noise: a
-// line 100 s long 1.2-2.8 s off six vertices that were within 1 s of the
-// crease).  So the moved segment must still pass the test of lack of fit of
-// the fitted ones (explained_by_jitter, with the jitter of its polyline), and
-// its root mean square distance must not grow more than `moved_end_growth`
-// times beyond `moved_end_floor` tolerances; otherwise the segment becomes
-// the spline through the new ends nearest to its vertices (its control
-// points chosen as in fit_spline_piece), when that spline is nearer to them.
+// it lies.  And a line fitted to a bowed crease passes through the middle
+// of its bow, within the floor of the test of lack of fit, but once its ends
+// are at the junctions it is the chord of the bow, off the middle vertices
+// by the whole sagitta.  So the moved segment must still pass the test of
+// lack of fit of the fitted ones (explained_by_jitter, with the jitter of its
+// polyline), and its root mean square distance must not grow more than
+// `moved_end_growth` times beyond `moved_end_floor` tolerances; otherwise
+// the segment becomes the spline through the new ends nearest to its
+// vertices (its control points chosen as in fit_spline_piece), when that
+// spline is nearer to them.
 constexpr double moved_end_growth = 2.0;
 constexpr double moved_end_floor = 0.25;
 

@@ -91,8 +91,7 @@ inline bool fit_arc_piece(const Piece& piece, bool closed, const Fitting_setting
 // (`Fitting_settings::jitter`), an estimate of how far the spline lies from
 // the curve that the vertices sample.  The fewest control points within the
 // tolerance are too stiff on noisy polylines: they cut the bends of a
-// free-form crease by up to the tolerance (a spline of fandisk at 0.6% noise
-// lay 0.6-3.8 s from the truth, its vertices 1.2-2.15 s).  The splines with
+// free-form crease by up to the tolerance.  The splines with
 // more control points are fitted without the outliers of the first one
 // within the tolerance, or they would bend to follow them.
 constexpr double spline_penalty = 2.0;

@@ -40,14 +40,10 @@ constexpr int robust_iterations = 4;
 // segment is to reach it.
 //
 // But a junction of the input network is the detector's estimate, and it
-// can lie off the creases that meet there (on a clean ABC cloud, 12 of the
-// 22 junctions of 00007043 lie 1.5-2.5 s off the corners, while the
-// polylines' second vertices lie within 0.6 s of the creases).  At the end
-// of a line or an arc such a vertex has the longest lever: it tilts the fit
-// until the fit passes near it, and so hides from the test that would
-// leave it out (on the T-sphere at 0.3% noise, a junction vertex 5.4 s off
-// the meridian, that the meridian's arc passed within 1 s of, dragging the
-// arc 2.5-4 s off over 10 s).  So an end of a line or an arc flagged in
+// can lie further off the creases that meet there than the vertices next to
+// it.  At the end of a line or an arc such a vertex has the longest lever:
+// it tilts the fit until the fit passes near it, and so hides from the test
+// that would leave it out.  So an end of a line or an arc flagged in
 // `open_front`, `open_back` starts out of the least squares, on five points
 // or more, and comes back only when the fit without it passes within the
 // same threshold of it as any other point.

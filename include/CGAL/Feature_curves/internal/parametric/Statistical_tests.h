@@ -24,12 +24,10 @@ namespace parametric {
 // freedom (two components across the curve for each of n vertices, p the
 // parameters of the model; the quantile of Wilson and Hilferty).  A curve
 // that a simple type follows within the tolerance, but far beyond the
-// jitter, is of another type (fandisk's free-form creases as arcs at 0.3%
-// noise, 2.8 s off the truth where their vertices were within 1 s).  Below
-// the floor every fit within the tolerance passes: the vertices of a clean
-// polyline err together along it, so their differences see less than the
-// models leave (the lines of the clean cube leave 1.2 to 2.3 times the root
-// mean square that the jitter of the chord estimate gives).
+// jitter, is of another type (a free-form crease that an arc follows).
+// Below the floor every fit within the tolerance passes: the vertices of a
+// clean polyline err together along it, so their differences see less than
+// the models leave.
 constexpr double lack_of_fit_floor = 0.375;
 constexpr double lack_of_fit_z = 3.09; // the upper 0.1% point of the normal law
 
