@@ -10,8 +10,8 @@ namespace Feature_curves {
 
 /*!
   \ingroup PkgFeatureCurvesRef
-  The defaults of the named parameters of `detect_feature_curves()` and of its
-  phases.  Lengths are multiples of the neighbour radius omega, itself a
+  The defaults of the named parameters of `detect_feature_curves()`, of its
+  phases and of `fit_parametric_curves()`.  Lengths are multiples of the neighbour radius omega, itself a
   multiple of the average spacing s, and curvatures multiples of 1 / omega, so
   that a call without parameters behaves the same whatever the unit of the
   data.  `resolve_detection_parameters()` turns them into numbers for one
@@ -72,6 +72,24 @@ struct Default_parameters
   static constexpr bool join_t_junctions = true;
   /// Shortest isolated curve kept, in omega.
   static constexpr double minimum_curve_length_factor = 3.0;
+  /// @}
+
+  /// \name fit_parametric_curves()
+  /// @{
+
+  /// The largest distance, both ways, between a fitted segment and its piece
+  /// of polyline, in average spacings: the accuracy of the vertices of
+  /// `detect_feature_curves()`.  It must exceed about three times the noise
+  /// of the vertices, or the fit follows the noise with B-splines.
+  static constexpr double fitting_tolerance = 2.0;
+  /// The turn, in degrees, above which a polyline is split at a corner.
+  static constexpr double corner_angle = 45.0;
+  /// The most control points of a fitted B-spline.
+  static constexpr int maximum_control_points = 50;
+  /// The arc length before and after a vertex over which its turn is
+  /// measured, in average spacings (or three times the median edge of the
+  /// polyline, if longer).
+  static constexpr double corner_window = 4.0;
   /// @}
 };
 
