@@ -1,11 +1,12 @@
 // Fuzz target: feature_curves_tool::parse_command_line
-// (tools/feature_curves/Options.h).  The input is split at NUL bytes into
+// (tools/feature_curves/Parse_options.h).  The input is split at NUL bytes into
 // arguments.
 //
 // Property: any argument list is either refused with Usage_error or parsed;
 // parsing the same list twice gives the same options; --help text is built
 // without error.
-#include "Options.h"
+#include "Help.h"
+#include "Parse_options.h"
 
 #include <cstdint>
 #include <cstdlib>

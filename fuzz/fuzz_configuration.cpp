@@ -1,10 +1,10 @@
 // Fuzz target: feature_curves_tool::parse_configuration (the thesis'
-// configuration file, tools/feature_curves/Options.h).
+// configuration file, tools/feature_curves/Parse_options.h).
 //
 // Property: any text is either refused with Usage_error or parsed; a parsed
 // configuration holds finite numbers only (the thresholds may be infinite,
 // never NaN) and applies to the options of a command line.
-#include "Options.h"
+#include "Parse_options.h"
 
 #include <cmath>
 #include <cstdint>

@@ -14,8 +14,3 @@ foreach(source ${FEATURE_CURVES_TEST_SOURCES})
     FEATURE_CURVES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endforeach()
-
-# The parser of the command-line tool lives with the tool.
-if(TARGET test_feature_curves_options)
-  target_include_directories(test_feature_curves_options PRIVATE ${PROJECT_SOURCE_DIR}/tools/feature_curves)
-endif()

@@ -1,13 +1,18 @@
-// Tests of tools/feature_curves/Options.h, the parser of the feature_curves tool.
-#include "Options.h"
+// Tests of the options of the feature_curves tool: its parser (Parse_options.h),
+// the table of its parameters (Parameter_options.h) and its help (Help.h),
+// and that the defaults it states are the library's.
+#include "Help.h"
+#include "Parse_options.h"
 
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
+#include <CGAL/Feature_curves/fit_parametric_curves.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -17,6 +22,7 @@
 namespace {
 
 using namespace feature_curves_tool;
+typedef fc::Parametric_curve_network<Kernel> Parametric_network;
 
 Options parse(const std::vector<std::string>& arguments) { return parse_command_line(arguments); }
 
@@ -435,6 +441,213 @@ TEST(FeatureCurvesOptions, HelpListsEveryOptionWithItsDefault)
     EXPECT_NE(help.find("\n  " + std::to_string(status) + "  "), std::string::npos) << status;
   for (const std::string line : {std::string("Usage: feature_curves INPUT -o OUTPUT.polylines.txt")})
     EXPECT_EQ(help.find(line), 0u);
+}
+
+// ---------------------------------------------------------------- outputs, picture, fit
+
+// Each command line, parsed and checked complete, is refused with a usage
+// error whose message contains the given text.
+void expect_complete_command_lines_refused(
+  const std::vector<std::pair<std::vector<std::string>, std::string>>& cases)
+{
+  for (const auto& c : cases) {
+    std::string shown;
+    for (const std::string& a : c.first) shown += a + " ";
+    SCOPED_TRACE(shown);
+    const std::string message = usage_error([&] { check_complete(parse(c.first)); });
+    EXPECT_NE(message.find(c.second), std::string::npos) << message;
+  }
+}
+
+TEST(ToolOptions, Outputs)
+{
+  const Options o = parse({"in.ply", "--ply", "c.ply", "--obj", "c.obj", "--points", "p.ply", "--json=s.json",
+                           "--render", "r.png", "--binary", "-q", "--progress", "ALWAYS"});
+  EXPECT_EQ(o.ply_output, "c.ply");
+  EXPECT_EQ(o.obj_output, "c.obj");
+  EXPECT_EQ(o.points_output, "p.ply");
+  EXPECT_EQ(o.json_output, "s.json");
+  EXPECT_EQ(o.render_output, "r.png");
+  EXPECT_TRUE(o.binary);
+  EXPECT_TRUE(o.quiet);
+  EXPECT_EQ(o.progress, Progress_mode::ALWAYS);
+  EXPECT_NO_THROW(check_complete(o)); // no -o: other outputs suffice
+  EXPECT_EQ(o.output_files().size(), 5u);
+  EXPECT_EQ(o.output_files().back().first, std::string("--json")); // the summary is written last
+  EXPECT_TRUE(parse({"--quiet"}).quiet);
+  EXPECT_TRUE(parse({"--version"}).version);
+  EXPECT_NO_THROW(check_complete(parse({"--version"})));
+  EXPECT_EQ(parse({}).progress, Progress_mode::AUTO);
+  EXPECT_EQ(parse({"--progress", "never"}).progress, Progress_mode::NEVER);
+}
+
+TEST(ToolOptions, Picture)
+{
+  const Options o = parse({"in.xyz", "--render", "r.png", "--view", "10,20", "--view=-30.5,-90", "--up-axis", "Y",
+                           "--render-size", "320x200", "--render-points", "features", "--render-curves", "c.txt",
+                           "--render-curve-types", "c.types"});
+  ASSERT_EQ(o.render.views.size(), 2u); // the first --view replaces the default views
+  EXPECT_EQ(o.render.views[0], (std::array<double, 2>{10, 20}));
+  EXPECT_EQ(o.render.views[1], (std::array<double, 2>{-30.5, -90}));
+  EXPECT_EQ(o.render.up_axis, 1);
+  EXPECT_EQ(o.render.width, 320);
+  EXPECT_EQ(o.render.height, 200);
+  EXPECT_EQ(o.render.point_colors, Point_colors::FEATURES);
+  EXPECT_EQ(o.render.curves_file, "c.txt");
+  EXPECT_EQ(o.render.curve_types_file, "c.types");
+  EXPECT_NO_THROW(check_complete(o));
+
+  const Options d = parse({"in.xyz", "--render", "r.png", "--render-size", "64", "--render-curves", "none"});
+  EXPECT_EQ(d.render.views.size(), 2u);
+  EXPECT_EQ(d.render.width, 64);
+  EXPECT_EQ(d.render.height, 64);
+  EXPECT_FALSE(d.render.draw_curves);
+  EXPECT_TRUE(parse({"--render-curves", "detected"}).render.draw_curves);
+  EXPECT_TRUE(parse({"--render-curves", "detected"}).render.curves_file.empty());
+}
+
+TEST(ToolOptions, Errors)
+{
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+    {{"in.xyz", "--render", "r.png", "--view", "30"}, "is not AZIMUTH,ELEVATION"},
+    {{"in.xyz", "--render", "r.png", "--view", "30,"}, "is not AZIMUTH,ELEVATION"},
+    {{"in.xyz", "--render", "r.png", "--view", "a,b"}, "is not AZIMUTH,ELEVATION"},
+    {{"in.xyz", "--render", "r.png", "--view", "0,90.5"}, "is not in [-90, 90]"},
+    {{"in.xyz", "--render", "r.png", "--render-size", "15"}, "each in [16, 8192]"},
+    {{"in.xyz", "--render", "r.png", "--render-size", "100x9000"}, "each in [16, 8192]"},
+    {{"in.xyz", "--render", "r.png", "--render-size", "100x"}, "is not WIDTH or WIDTHxHEIGHT"},
+    {{"in.xyz", "--render", "r.png", "--render-size", "1.5"}, "is not WIDTH or WIDTHxHEIGHT"},
+    {{"in.xyz", "--render", "r.png", "--up-axis", "up"}, "is not one of x, y, z"},
+    {{"in.xyz", "--render", "r.png", "--render-points", "rainbow"}, "is not one of plain, phase"},
+    {{"in.xyz", "--render", "r.png", "--render-curves", ""}, "needs 'detected', 'none' or a file name"},
+    {{"in.xyz", "--render", ""}, "option --render needs a file name"},
+    {{"in.xyz", "--ply"}, "option --ply needs a value"},
+    {{"in.xyz", "--binary=1"}, "takes no value"},
+    {{"in.xyz", "--progress", "often"}, "is not one of auto, always, never"},
+    {{"in.xyz", "-o", "a", "--up-axis", "y"}, "need --render FILE.png"},
+    {{"in.xyz", "-o", "a", "--render-size", "100"}, "need --render FILE.png"},
+    {{"in.xyz", "-o", "a", "--render-points", "phase"}, "need --render FILE.png"},
+    {{"in.xyz", "--render", "r.png", "--render-curve-types", "t"}, "needs --render-curves FILE"},
+    {{"in.xyz", "-o", "a", "--json", "a"}, "options -o and --json name the same file 'a'"},
+    {{"in.xyz", "--quiet"}, "missing -o OUTPUT.polylines.txt, or another output"},
+  };
+  expect_complete_command_lines_refused(cases);
+}
+
+TEST(ToolOptions, Parametric)
+{
+  const Options o = parse({"in.xyz", "--parametric", "p.json", "--parametric-polylines=p.polylines.txt",
+                           "--fitting-tolerance", "1.5", "--corner-angle=30"});
+  EXPECT_EQ(o.parametric_output, "p.json");
+  EXPECT_EQ(o.parametric_polylines_output, "p.polylines.txt");
+  EXPECT_EQ(o.fitting.fitting_tolerance, 1.5);
+  EXPECT_EQ(o.fitting.corner_angle, 30.0);
+  EXPECT_TRUE(o.fits_parametric_curves());
+  EXPECT_NO_THROW(check_complete(o)); // the parametric outputs suffice
+  const auto files = o.output_files();
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].first, std::string("--parametric"));
+  EXPECT_EQ(files[1].first, std::string("--parametric-polylines"));
+  EXPECT_FALSE(parse({"in.xyz", "-o", "a"}).fits_parametric_curves());
+  EXPECT_FALSE(parse({"in.xyz", "-o", "a"}).fitting.fitting_tolerance);
+  EXPECT_TRUE(parse({"in.xyz", "--parametric-polylines", "a"}).fits_parametric_curves());
+  EXPECT_EQ(parse({"--corner-angle", "179.5", "--corner-angle", "0.5"}).fitting.corner_angle, 0.5);
+  EXPECT_EQ(parse({"--fitting-tolerance", "1e-3"}).fitting.fitting_tolerance, 1e-3);
+  // The summary is still written last.
+  EXPECT_EQ(parse({"in.xyz", "--json", "s.json", "--parametric", "p.json"}).output_files().back().first,
+            std::string("--json"));
+
+  const std::string tolerance_range = "out of range (expected a positive number of average spacings)";
+  const std::string angle_range = "out of range (expected an angle in degrees, in (0, 180))";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "0"}, "option --fitting-tolerance: '0' is " + tolerance_range},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "-0.5"}, "'-0.5' is " + tolerance_range},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "-0"}, "'-0' is " + tolerance_range},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "inf"}, "'inf' is not finite"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "1e400"}, "'1e400' is out of range"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance", "two"}, "'two' is not a number"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance="}, "option --fitting-tolerance: missing value"},
+    {{"in.xyz", "--parametric", "p", "--fitting-tolerance"}, "option --fitting-tolerance needs a value"},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "0"}, "option --corner-angle: '0' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "180"}, "'180' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "270"}, "'270' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "-45"}, "'-45' is " + angle_range},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "nan"}, "'nan' is not finite"},
+    {{"in.xyz", "--parametric", "p", "--corner-angle", "45deg"}, "'45deg' is not a number"},
+    {{"in.xyz", "--parametric", ""}, "option --parametric needs a file name"},
+    {{"in.xyz", "--parametric-polylines="}, "option --parametric-polylines needs a file name"},
+    {{"in.xyz", "-o", "a", "--fitting-tolerance", "2"}, "need --parametric FILE.json or --parametric-polylines FILE"},
+    {{"in.xyz", "-o", "a", "--corner-angle", "30"}, "need --parametric FILE.json or --parametric-polylines FILE"},
+    {{"in.xyz", "--parametric", "a", "--parametric-polylines", "a"},
+     "options --parametric and --parametric-polylines name the same file 'a'"},
+    {{"in.xyz", "-o", "a", "--parametric", "a"}, "options -o and --parametric name the same file 'a'"},
+  };
+  expect_complete_command_lines_refused(cases);
+}
+
+// The defaults that --help prints are those of fit_parametric_curves().
+TEST(ToolOptions, FittingDefaultsAgreeWithTheLibrary)
+{
+  namespace fcp = CGAL::Feature_curves::parameters;
+  const double s = 0.05;
+  // Polylines that turn once by 30, 44, 46 and 60 degrees: the corner angle decides which are split.
+  fc::Feature_curve_network<Kernel> bent;
+  const double pi = 3.14159265358979323846;
+  for (double turn : {30.0, 44.0, 46.0, 60.0}) {
+    std::vector<Point_3> p;
+    const double z = turn; // one plane per polyline, far apart
+    for (int i = 0; i <= 30; ++i) p.emplace_back(i * s, 0.0, z);
+    const double a = turn * pi / 180;
+    for (int i = 1; i <= 30; ++i) p.emplace_back(30 * s + i * s * std::cos(a), i * s * std::sin(a), z);
+    bent.polylines.push_back(p);
+    bent.types.push_back(fc::Feature_type::RIDGE);
+  }
+  const Parametric_network by_default = fc::fit_parametric_curves(bent, s);
+  const Parametric_network given = fc::fit_parametric_curves(
+    bent, s,
+    fcp::combine(fcp::fitting_tolerance(Fitting_defaults::fitting_tolerance), fcp::corner_angle(Fitting_defaults::corner_angle)));
+  EXPECT_EQ(double(by_default.tolerance), Fitting_defaults::fitting_tolerance * s);
+  EXPECT_EQ(double(given.tolerance), double(by_default.tolerance));
+  ASSERT_EQ(given.size(), by_default.size());
+  for (std::size_t k = 0; k < given.size(); ++k) {
+    EXPECT_EQ(given.segments[k].type, by_default.segments[k].type);
+    EXPECT_EQ(given.segments[k].source, by_default.segments[k].source);
+    EXPECT_EQ(given.segments[k].target, by_default.segments[k].target);
+  }
+  // And the corner angle matters here: a smaller one splits more polylines
+  // at their corner, into two lines that end at the corner vertex (where the
+  // curve turns by less than the corner angle, a line may still run into a
+  // small arc: no line ends at the corner then).
+  auto corners = [&](const Parametric_network& net) {
+    std::size_t line_ends = 0;
+    for (const auto& g : net.segments)
+      if (g.type == fc::Parametric_curve_type::LINE)
+        for (const Point_3& end : {g.source, g.target})
+          line_ends += std::sqrt(CGAL::squared_distance(end, Point_3(30 * s, 0.0, end.z()))) < 0.1 * s;
+    return line_ends / 2;
+  };
+  const Parametric_network finer = fc::fit_parametric_curves(bent, s, fcp::corner_angle(20.0));
+  std::cout << "[ measured ] bent polylines split at their corner: " << corners(by_default)
+            << " at the default corner angle, " << corners(finer) << " at 20 degrees\n";
+  EXPECT_EQ(corners(by_default), 2u); // the turns of 46 and 60 degrees
+  EXPECT_EQ(corners(finer), 3u);      // and 44
+}
+
+TEST(ToolOptions, HelpListsEveryToolOption)
+{
+  const std::string help = help_text("feature_curves");
+  std::string flat; // line breaks and indentation as single spaces
+  for (char c : help)
+    if (!(c == ' ' || c == '\n') || flat.empty() || flat.back() != ' ') flat += c == '\n' ? ' ' : c;
+  for (const char* option : {"--ply FILE", "--obj FILE", "--points FILE", "--json FILE", "--binary", "--render FILE",
+                             "--view AZ,EL", "--up-axis AXIS", "--render-size W[xH]", "--render-points MODE",
+                             "--render-curves WHAT", "--render-curve-types FILE", "--progress WHEN", "-q, --quiet",
+                             "--version", "default: 800x800", "default: auto", "default: z", "default: plain",
+                             "default: detected", "default: 30,20 and 210,20", "--parametric FILE",
+                             "--parametric-polylines FILE", "--fitting-tolerance S", "--corner-angle DEG",
+                             "default: 2; fitting_tolerance", "default: 45; corner_angle"})
+    EXPECT_NE(flat.find(option), std::string::npos) << option;
+  EXPECT_NE(help.find("\n  130  interrupted"), std::string::npos);
 }
 
 } // namespace
