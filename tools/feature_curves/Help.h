@@ -81,8 +81,8 @@ inline void help_usage(Help_writer& h, const std::string& program)
   h.paragraph("INPUT, by extension: .xyz (x y z per line; extra columns ignored; blank lines and '#' "
               "comments skipped), .pwn (x y z nx ny nz: the normals orient the curvatures), .ply "
               "(ASCII or binary; normals used when present, other vertex properties kept for --points), "
-              ".off and .obj (the vertices of the mesh; normals used from NOFF, and from OBJ when every vertex "
-              "gets one).");
+              ".off (ASCII OFF or NOFF) and .obj (the vertices of the mesh; normals used from NOFF, and from OBJ "
+              "when every vertex gets one).  A file that cannot be read is named with the line where it is wrong.");
 }
 
 // The outputs of the curves and of the points, and the configuration file.
@@ -193,8 +193,8 @@ inline void help_statuses(Help_writer& h)
   h.status(Exit_status::USAGE, "usage error: unknown option, missing or malformed value (or, for "
                                "--fitting-tolerance and --corner-angle, out of range), bad configuration file, "
                                "missing INPUT or output");
-  h.status(Exit_status::INPUT, "input file (or a file of --render-curves) missing, unreadable, of unknown type, "
-                              "malformed or without points");
+  h.status(Exit_status::INPUT, "input file (or a file of --render-curves or --render-curve-types) missing, a "
+                              "directory, unreadable, of unknown type, malformed or without points");
   h.status(Exit_status::REFUSED, "parameters or input refused by the library (its Invalid_input_error message "
                                  "is printed)");
   h.status(Exit_status::OUTPUT, "an output file cannot be written");

@@ -68,11 +68,11 @@ inline void read_points_by_extension(std::istream& is, const std::string& filena
     is.seekg(0);
     messages = input_detail::quietly([&] { ok = CGAL::IO::read_PLY(is, points); });
   } else if (extension == ".off") {
-    const long long declared = off_vertex_count(is);
+    const unsigned long long declared = check_off(is, filename);
     is.clear();
     is.seekg(0);
     messages = input_detail::quietly([&] { ok = CGAL::IO::read_OFF(is, points); });
-    if (ok && declared >= 0 && std::size_t(declared) != points.size())
+    if (ok && declared != points.size()) // what the check should have found
       throw Input_error(quoted + ": the header declares " + std::to_string(declared) + " vertices but " +
                         std::to_string(points.size()) + " could be read (malformed or missing vertex " +
                         std::to_string(points.size() + 1) + ")");
@@ -84,23 +84,21 @@ inline void read_points_by_extension(std::istream& is, const std::string& filena
 /// Reads the points of `filename` by its extension (see `input_extensions()`):
 /// .xyz and .pwn by `read_point_columns()`, .ply by `CGAL::IO::read_PLY`
 /// (normals kept when present), .off by `CGAL::IO::read_OFF` (the vertices;
-/// normals of NOFF kept; their number checked against the header), .obj by
+/// normals of NOFF kept; the file checked by `check_off()` first), .obj by
 /// `read_obj_vertices()` (normals kept when the file gives one per vertex).
 /// Normals that are all zero are dropped.
-/// \throws Input_error if the file is missing, of unknown type, unreadable or without points.
+/// \throws Input_error if the file is missing, a directory, of unknown type,
+/// unreadable or without points.
 inline Point_set read_input(const std::string& filename)
 {
   const std::string quoted = "'" + filename + "'";
-  const std::string extension = extension_of(filename);
   const auto& known = input_extensions();
-  if (std::find(known.begin(), known.end(), extension) == known.end()) {
-    std::string list;
-    for (const std::string& e : known) list += (list.empty() ? "" : ", ") + e;
+  std::string list;
+  for (const std::string& e : known) list += (list.empty() ? "" : ", ") + e;
+  check_file_exists(filename, "a point file (" + list + ")");
+  const std::string extension = extension_of(filename);
+  if (std::find(known.begin(), known.end(), extension) == known.end())
     throw Input_error(quoted + ": unknown file type '" + extension + "' (expected " + list + ")");
-  }
-  std::error_code error;
-  if (!std::filesystem::exists(filename, error)) throw Input_error(quoted + ": no such file");
-  if (std::filesystem::is_directory(filename, error)) throw Input_error(quoted + ": is a directory");
   std::ifstream is(filename, std::ios::binary);
   if (!is) throw Input_error(quoted + ": cannot open");
 

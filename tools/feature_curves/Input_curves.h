@@ -17,10 +17,11 @@
 namespace feature_curves_tool {
 
 /// Reads what `write_types()` writes: one word per line, blank lines skipped.
-/// \throws Input_error naming the file and the line of any other word, or if
-/// the count differs from `expected`.
+/// \throws Input_error naming the file: missing, a directory, unreadable,
+/// with the line of any other word, or with a count other than `expected`.
 inline std::vector<fc::Feature_type> read_types(const std::string& filename, std::size_t expected)
 {
+  check_file_exists(filename, "a file of types");
   std::ifstream is(filename);
   if (!is) throw Input_error("'" + filename + "': cannot open");
   std::vector<fc::Feature_type> types;
@@ -46,9 +47,11 @@ inline std::vector<fc::Feature_type> read_types(const std::string& filename, std
 }
 
 /// Reads the polylines of `filename` (`CGAL::Feature_curves::IO::read_polylines`).
-/// \throws Input_error naming the file, and the line of a malformed one.
+/// \throws Input_error naming the file: missing, a directory, unreadable, or
+/// with the line of a malformed one.
 inline Polylines read_curves(const std::string& filename)
 {
+  check_file_exists(filename, "a file of polylines");
   Polylines curves;
   bool ok = false;
   try {

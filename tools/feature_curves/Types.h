@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #ifndef FEATURE_CURVES_VERSION
@@ -62,6 +63,17 @@ public:
 [[noreturn]] inline void fail_at_line(const std::string& file, std::size_t line, const std::string& message)
 {
   throw Input_error("'" + file + "', line " + std::to_string(line) + ": " + message);
+}
+
+/// Checks that `filename` names something that exists and is not a directory.
+/// \throws Input_error "'FILE': no such file", or "'FILE': is a directory,
+/// not WHAT".
+inline void check_file_exists(const std::string& filename, const std::string& what)
+{
+  std::error_code error;
+  if (std::filesystem::is_directory(filename, error))
+    throw Input_error("'" + filename + "': is a directory, not " + what);
+  if (!std::filesystem::exists(filename, error)) throw Input_error("'" + filename + "': no such file");
 }
 
 /// Exit statuses of the tool.

@@ -63,8 +63,25 @@ feature_curves_cli_test(missing_input 2 "'missing.xyz': no such file"
   ABSENT ${out}/missing.polylines.txt ARGS missing.xyz -o ${out}/missing.polylines.txt)
 feature_curves_cli_test(malformed_xyz 2 "'malformed.xyz', line 4: value 2 'x' is not a number"
   ABSENT ${out}/malformed.polylines.txt ARGS malformed.xyz -o ${out}/malformed.polylines.txt)
-feature_curves_cli_test(truncated_off 2 "declares 10 vertices but 2 could be read"
+feature_curves_cli_test(truncated_off 2 "'truncated.off': the header declares 10 vertices but the file ends after 2"
   ARGS truncated.off -o ${out}/x.polylines.txt)
+# OFF: the line of the file where a vertex is wrong, and what is wrong there.
+feature_curves_cli_test(off_nan_vertex 2 "'nan_vertex.off', line 4: vertex 2: value 2 'nan' is not finite"
+  ARGS nan_vertex.off -o ${out}/x.polylines.txt)
+feature_curves_cli_test(off_line_after_comments 2
+  "'commented_bad.off', line 6: vertex 2: incomplete normal: expected x y z nx ny nz, found 4 values"
+  ARGS commented_bad.off -o ${out}/x.polylines.txt)
+feature_curves_cli_test(noff_without_normal 2
+  "'noff_without_normal.off', line 4: vertex 2: expected x y z nx ny nz \\(NOFF\\), found 3 values"
+  ARGS noff_without_normal.off -o ${out}/x.polylines.txt)
+feature_curves_cli_test(off_signature 2 "'colored.off', line 1: expected the signature OFF or NOFF alone on its line, found 'COFF'"
+  ARGS colored.off -o ${out}/x.polylines.txt)
+# A folder where a file is expected, with or without an extension.
+feature_curves_cli_test(input_is_a_folder 2
+  "'points_folder': is a directory, not a point file \\(.xyz, .pwn, .ply, .off, .obj\\)"
+  ABSENT ${out}/folder.polylines.txt ARGS points_folder -o ${out}/folder.polylines.txt)
+feature_curves_cli_test(input_is_the_current_folder 2 "'.': is a directory, not a point file"
+  ARGS . -o ${out}/x.polylines.txt)
 feature_curves_cli_test(empty_xyz 2 "contains no points" ARGS empty.xyz -o ${out}/empty.polylines.txt)
 feature_curves_cli_test(unknown_extension 2 "unknown file type '.cfg'" ARGS cube.cfg -o ${out}/x.polylines.txt)
 feature_curves_cli_test(unknown_option 1 "unknown option '--frobnicate'"
@@ -206,9 +223,15 @@ feature_curves_cli_test(render_given_curves 0 "wrote +.*given_curves.png" EXISTI
        --render-size 32)
 feature_curves_cli_test(render_given_curves_untyped 0 "wrote +.*untyped.png" EXISTING ${out}/untyped.png
   ARGS cube.xyz --render ${out}/untyped.png --render-curves given.polylines.txt --render-size 32)
-feature_curves_cli_test(render_missing_curves 2 "'missing.polylines.txt': cannot read polylines"
+feature_curves_cli_test(render_missing_curves 2 "'missing.polylines.txt': no such file"
   ABSENT ${out}/missing_curves.png
   ARGS cube.xyz --render ${out}/missing_curves.png --render-curves missing.polylines.txt)
+feature_curves_cli_test(render_missing_types 2 "'missing.types': no such file"
+  ABSENT ${out}/missing_types.png
+  ARGS cube.xyz --render ${out}/missing_types.png --render-curves given.polylines.txt
+       --render-curve-types missing.types)
+feature_curves_cli_test(render_curves_folder 2 "'points_folder': is a directory, not a file of polylines"
+  ARGS cube.xyz --render ${out}/x.png --render-curves points_folder)
 feature_curves_cli_test(render_bad_curves 2 "bad.polylines.txt, line 2: expected 2 points"
   ARGS cube.xyz --render ${out}/x.png --render-curves bad.polylines.txt)
 feature_curves_cli_test(render_types_count 2 "'short.types': 1 types for 2 polylines"

@@ -104,6 +104,13 @@ file(WRITE ${data}/cube.off "${off}")
 file(WRITE ${data}/malformed.xyz "0 0 0\n1 0 0\n\n1 x 0\n")
 file(WRITE ${data}/empty.xyz "# nothing\n")
 file(WRITE ${data}/truncated.off "OFF\n10 0 0\n0 0 0\n1 0 0\n")
+# OFF files that CGAL's reader misreads or reports at another line
+file(WRITE ${data}/nan_vertex.off "OFF\n4 1 0\n0 0 0\n0 nan 0\n1 0 0\n0 1 0\n3 0 2 3\n")
+file(WRITE ${data}/commented_bad.off "# made by hand\nOFF\n3 0 0\n# the vertices\n0 0 0\n1 0 0 1\n0 1 0\n")
+file(WRITE ${data}/noff_without_normal.off "NOFF\n2 0 0\n0 0 0 0 0 1\n1 0 0\n")
+file(WRITE ${data}/colored.off "COFF\n1 0 0\n0 0 0 255 0 0\n")
+# A folder, given where a file is expected
+file(MAKE_DIRECTORY ${data}/points_folder)
 file(WRITE ${data}/cube.cfg "# the thesis' configuration\nfile = ${data}/cube.xyz\n kappa=2.5 \n"
      "upper_bound = 0.02\nlower_bound=-0.02\nheuristic=pca\njoin_tees = false\n"
      "ground_truth = cube_labels.txt\n")
