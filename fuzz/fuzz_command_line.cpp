@@ -5,6 +5,7 @@
 // Property: any argument list is either refused with Usage_error or parsed;
 // parsing the same list twice gives the same options; --help text is built
 // without error.
+#include "Check_options.h"
 #include "Help.h"
 #include "Parse_options.h"
 

@@ -88,8 +88,9 @@ inline void help_usage(Help_writer& h, const std::string& program)
 // The outputs of the curves and of the points, and the configuration file.
 inline void help_outputs(Help_writer& h)
 {
-  h.out << "\nOutputs (each written to a temporary file in its folder, then renamed: a failed or interrupted "
-           "run\nleaves every existing file as it was and no partial file):\n";
+  h.out << "\nOutputs (each written to a temporary file in its folder, then renamed: a failed or interrupted run\n"
+           "leaves every existing file as it was and no partial file; a name that ends in the extension of\n"
+           "another format, such as --render a.jpg or --ply a.obj, is a usage error):\n";
   h.row("-o, --output FILE", "the polylines, in CGAL's format: one per line, n x1 y1 z1 ... xn yn zn");
   h.row("--types FILE", "the type of each polyline, 'ridge' or 'valley', one per line in the same order");
   h.row("--ply FILE", "the curves as a PLY of vertices and edges, ridges red, valleys blue (per-vertex and "
@@ -123,6 +124,8 @@ inline void help_parametric(Help_writer& h)
                              "null, fitting_error, and the parameters of the type); 17 significant digits");
   h.row("--parametric-polylines FILE", "the fitted segments sampled back into polylines at the average "
                                        "spacing, one per segment, in the format of -o, for viewers");
+  h.row("--parametric-types FILE", "the type of each of those polylines, as --types writes them, so that "
+                                   "--render-curves and --render-curve-types draw them coloured by type");
   h.row("--fitting-tolerance S", "the largest distance, both ways, between a fitted segment and its piece of "
                                  "polyline, in average spacings, positive [default: " +
                                    number_text(Fitting_defaults::fitting_tolerance) +
@@ -147,9 +150,10 @@ inline void help_picture(Help_writer& h)
                                 "ridge and valley candidates), features (phase 2: feature points, rejected "
                                 "candidates pale) [default: plain]");
   h.row("--render-curves WHAT", "detected, none, or a .polylines.txt file to draw instead of the detected "
-                                "curves (e.g. the output of an earlier run) [default: detected]");
-  h.row("--render-curve-types FILE", "the types of the curves of --render-curves FILE, as --types writes "
-                                     "them (without it they are drawn in black)");
+                                "curves: the output of an earlier run, or the -o or --parametric-polylines "
+                                "file of this run, drawn with its types [default: detected]");
+  h.row("--render-curve-types FILE", "the types of the curves of --render-curves FILE, as --types and "
+                                     "--parametric-types write them (without it they are drawn in black)");
 }
 
 // How the tool runs.

@@ -6,6 +6,8 @@
 #ifndef FEATURE_CURVES_TOOL_OPTIONS_H
 #define FEATURE_CURVES_TOOL_OPTIONS_H
 
+#include "Types.h"
+
 #include <array>
 #include <optional>
 #include <string>
@@ -117,7 +119,7 @@ struct Render_options
   int width = 800, height = 800; ///< of one view, in pixels
   Point_colors point_colors = Point_colors::PLAIN;
   bool draw_curves = true;  ///< --render-curves none: false
-  std::string curves_file;  ///< --render-curves FILE: these polylines instead of the detected ones
+  std::string curves_file;  ///< --render-curves FILE: these polylines instead of the detected ones (a file, or -o or --parametric-polylines of the run)
   std::string curve_types_file; ///< --render-curve-types: the types of those polylines
 };
 
@@ -134,6 +136,7 @@ struct Options
   std::string render_output; ///< --render: a picture, PNG
   std::string parametric_output; ///< --parametric: the fitted lines, arcs and B-splines, JSON
   std::string parametric_polylines_output; ///< --parametric-polylines: those sampled back into polylines
+  std::string parametric_types_output; ///< --parametric-types: the type of each of those polylines
   std::string config_file;  ///< --config
   bool binary = false;      ///< --binary: binary PLY files
   bool help = false;
@@ -147,7 +150,17 @@ struct Options
   std::vector<std::string> notes; ///< remarks for the user (e.g. ignored keys)
 
   /// Whether the run fits parametric curves (an output needs them).
-  bool fits_parametric_curves() const { return !parametric_output.empty() || !parametric_polylines_output.empty(); }
+  bool fits_parametric_curves() const
+  {
+    return !parametric_output.empty() || !parametric_polylines_output.empty() || !parametric_types_output.empty();
+  }
+
+  /// Whether the run samples the fitted segments back into polylines.
+  bool samples_parametric_curves() const
+  {
+    return !parametric_polylines_output.empty() || !parametric_types_output.empty() ||
+           output_option_of(render.curves_file) == "--parametric-polylines";
+  }
 
   /// The files this run writes, in the order it writes them, with their options.
   std::vector<std::pair<const char*, std::string>> output_files() const
@@ -162,10 +175,20 @@ struct Options
     add("--obj", obj_output);
     add("--parametric", parametric_output);
     add("--parametric-polylines", parametric_polylines_output);
+    add("--parametric-types", parametric_types_output);
     add("--points", points_output);
     add("--render", render_output);
     add("--json", json_output);
     return files;
+  }
+
+  /// The option of the output of this run that `file` names ("" if none).
+  std::string output_option_of(const std::string& file) const
+  {
+    if (file.empty()) return {};
+    for (const auto& output : output_files())
+      if (same_file(output.second, file)) return output.first;
+    return {};
   }
 };
 

@@ -1,7 +1,7 @@
 // Option parsing of the `feature_curves` tool: the command line and the
-// thesis' configuration file into `Options` (Options.h), and the checks of a
-// complete command line.  Pure parsing: no function here reads a file or
-// prints anything, so that the whole header can be unit-tested and fuzzed.
+// thesis' configuration file into `Options` (Options.h); Check_options.h
+// checks the result.  Pure parsing: no function here reads a file or prints
+// anything, so that the whole header can be unit-tested and fuzzed.
 #ifndef FEATURE_CURVES_TOOL_PARSE_OPTIONS_H
 #define FEATURE_CURVES_TOOL_PARSE_OPTIONS_H
 
@@ -155,6 +155,7 @@ inline bool parse_file_option(Option_argument& a, Options& o)
     {"--render", &Options::render_output},
     {"--parametric", &Options::parametric_output},
     {"--parametric-polylines", &Options::parametric_polylines_output},
+    {"--parametric-types", &Options::parametric_types_output},
     {"--config", &Options::config_file},
   };
   for (const auto& f : files)
@@ -331,39 +332,6 @@ inline void apply_configuration(const Configuration& configuration, Options& opt
   options.parameters = merged;
   if (options.input.empty()) options.input = configuration.file;
   options.notes.insert(options.notes.end(), configuration.notes.begin(), configuration.notes.end());
-}
-
-/// \throws Usage_error if the input or every output is missing (not needed with
-/// --help or --version), if two outputs are the same file, if options of the
-/// picture are given without --render, or options of the fit without an output
-/// of parametric curves.
-inline void check_complete(const Options& options)
-{
-  if (options.help || options.version) return;
-  if (options.input.empty()) throw Usage_error("missing INPUT (see --help)");
-  const auto files = options.output_files();
-  if (files.empty())
-    throw Usage_error("missing -o OUTPUT.polylines.txt, or another output (--ply, --obj, --parametric, "
-                      "--parametric-polylines, --points, --json, --render; see --help)");
-  for (std::size_t i = 0; i < files.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (files[i].second == files[j].second)
-        throw Usage_error("options " + std::string(files[j].first) + " and " + files[i].first +
-                          " name the same file " + internal::quote(files[i].second));
-  const Render_options defaults;
-  const Render_options& r = options.render;
-  if (options.render_output.empty() &&
-      (r.views_given || r.up_axis != defaults.up_axis || r.width != defaults.width || r.height != defaults.height ||
-       r.point_colors != defaults.point_colors || !r.draw_curves || !r.curves_file.empty() ||
-       !r.curve_types_file.empty()))
-    throw Usage_error("the options --view, --up-axis, --render-size, --render-points, --render-curves and "
-                      "--render-curve-types need --render FILE.png");
-  if (!r.curve_types_file.empty() && r.curves_file.empty())
-    throw Usage_error("option --render-curve-types needs --render-curves FILE");
-  if (!options.fits_parametric_curves() &&
-      (options.fitting.fitting_tolerance || options.fitting.corner_angle))
-    throw Usage_error("the options --fitting-tolerance and --corner-angle need --parametric FILE.json or "
-                      "--parametric-polylines FILE");
 }
 
 } // namespace feature_curves_tool

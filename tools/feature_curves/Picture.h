@@ -42,12 +42,11 @@ inline std::optional<std::array<double, 3>> point_color(Point_colors mode, std::
 }
 
 /// The picture of `--render`: the points coloured as `--render-points` says,
-/// the detected curves or those of `--render-curves`, the junctions.
-inline Image render_picture(const Options& options, const Point_set& points, const Detection& d,
-                            const std::vector<Point_phase>& phases, const Polylines& given_curves,
-                            const std::vector<fc::Feature_type>& given_types)
+/// and `curves` (the detected ones, those of a file or of the fit; nullptr for
+/// none) with their junctions; a curve without a type is drawn in black.
+inline Image render_picture(const Render_options& r, const Point_set& points, const Detection& d,
+                            const std::vector<Point_phase>& phases, const Network* curves)
 {
-  const Render_options& r = options.render;
   Render_scene scene;
   const std::array<double, 3> plain = {0.82, 0.80, 0.76};
   std::size_t i = 0;
@@ -59,19 +58,15 @@ inline Image render_picture(const Options& options, const Point_set& points, con
     scene.normals.push_back({normal.x(), normal.y(), normal.z()});
     scene.colors.push_back(point_color(r.point_colors, i, d, phases).value_or(plain));
   }
-  if (r.draw_curves) {
-    const bool given = !r.curves_file.empty();
-    const Polylines& polylines = given ? given_curves : d.network.polylines;
-    for (std::size_t c = 0; c < polylines.size(); ++c) {
+  if (curves) {
+    for (std::size_t c = 0; c < curves->polylines.size(); ++c) {
       std::vector<std::array<double, 3>> curve;
-      for (const Point_3& p : polylines[c]) curve.push_back({p.x(), p.y(), p.z()});
+      for (const Point_3& p : curves->polylines[c]) curve.push_back({p.x(), p.y(), p.z()});
       scene.curves.push_back(std::move(curve));
-      const fc::Feature_type type = given ? (c < given_types.size() ? given_types[c] : fc::Feature_type::NONE)
-                                          : d.network.types[c];
+      const fc::Feature_type type = c < curves->types.size() ? curves->types[c] : fc::Feature_type::NONE;
       scene.curve_colors.push_back(rgb(Colors::of(type)));
     }
-    if (!given)
-      for (const Point_3& j : d.network.junctions) scene.markers.push_back({j.x(), j.y(), j.z()});
+    for (const Point_3& j : curves->junctions) scene.markers.push_back({j.x(), j.y(), j.z()});
   }
   Render_settings settings;
   settings.width = r.width;

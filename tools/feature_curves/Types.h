@@ -96,6 +96,16 @@ inline std::string extension_of(const std::string& filename)
   return e;
 }
 
+/// Whether two paths name the same file, as far as their text says (relative
+/// to the working directory, "." and ".." resolved, links not followed).
+inline bool same_file(const std::string& a, const std::string& b)
+{
+  std::error_code error;
+  const std::filesystem::path pa = std::filesystem::absolute(a, error).lexically_normal();
+  const std::filesystem::path pb = std::filesystem::absolute(b, error).lexically_normal();
+  return pa == pb;
+}
+
 /// The word of a curve's type in the files of the tool: "ridge", "valley", "none".
 inline const char* type_name(fc::Feature_type t)
 {

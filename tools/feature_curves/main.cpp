@@ -4,6 +4,7 @@
 // steps and turns errors into exit statuses; the headers below it, layer by
 // layer, are listed in README.md.  `feature_curves --help` documents the tool.
 #include "Atomic_output.h"
+#include "Check_options.h"
 #include "Curve_files.h"
 #include "Detection.h"
 #include "Help.h"
@@ -78,19 +79,16 @@ Options read_options(const std::vector<std::string>& arguments)
   return options;
 }
 
-// The curves of --render-curves FILE, drawn instead of the detected ones.
-struct Given_curves
+// The curves of --render-curves FILE when it is no output of this run (which
+// Check_options.h allows only for -o and --parametric-polylines, drawn from
+// the run itself), read before the run.
+Network read_given_curves(const Options& options)
 {
-  Polylines curves;
-  std::vector<fc::Feature_type> types;
-};
-
-Given_curves read_given_curves(const Render_options& r)
-{
-  Given_curves given;
-  if (r.curves_file.empty()) return given;
-  given.curves = read_curves(r.curves_file);
-  if (!r.curve_types_file.empty()) given.types = read_types(r.curve_types_file, given.curves.size());
+  Network given;
+  const Render_options& r = options.render;
+  if (r.curves_file.empty() || !options.output_option_of(r.curves_file).empty()) return given;
+  given.polylines = read_curves(r.curves_file);
+  if (!r.curve_types_file.empty()) given.types = read_types(r.curve_types_file, given.polylines.size());
   return given;
 }
 
@@ -170,10 +168,23 @@ struct Results
   const Point_set& points;
   const Detection& detection;
   const Fitting& fitting;
+  const Network& sampled; ///< the fitted segments sampled back into polylines, if the run needs them
   const std::vector<Point_phase>& phases;
-  const Given_curves& given;
+  const Network& given;   ///< the curves of --render-curves FILE, if read
   double reading_seconds;
 };
+
+// The curves that --render draws, or nullptr for none.
+const Network* curves_to_draw(const Options& options, const Results& r)
+{
+  const Render_options& render = options.render;
+  if (!render.draw_curves) return nullptr;
+  if (render.curves_file.empty()) return &r.detection.network;
+  const std::string own = options.output_option_of(render.curves_file);
+  if (own == "-o") return &r.detection.network;
+  if (own == "--parametric-polylines") return &r.sampled;
+  return &r.given;
+}
 
 void write_outputs(const Options& options, const Results& r, const Outputs& written)
 {
@@ -183,13 +194,12 @@ void write_outputs(const Options& options, const Results& r, const Outputs& writ
   if (Atomic_output* out = written("--ply")) write_curves_ply(out->stream(), n.polylines, n.types, options.binary);
   if (Atomic_output* out = written("--obj")) write_curves_obj(out->stream(), n.polylines, n.types);
   if (Atomic_output* out = written("--parametric")) write_parametric_json(out->stream(), r.fitting.network);
-  if (Atomic_output* out = written("--parametric-polylines"))
-    write_polylines_to(*out, r.fitting.network.sample(n.statistics.average_spacing).polylines);
+  if (Atomic_output* out = written("--parametric-polylines")) write_polylines_to(*out, r.sampled.polylines);
+  if (Atomic_output* out = written("--parametric-types")) write_types(out->stream(), r.sampled.types);
   if (Atomic_output* out = written("--points"))
     write_points_ply(out->stream(), r.points, r.phases, r.detection.candidates, options.binary);
   if (Atomic_output* out = written("--render")) {
-    const Image image =
-      render_picture(options, r.points, r.detection, r.phases, r.given.curves, r.given.types);
+    const Image image = render_picture(options.render, r.points, r.detection, r.phases, curves_to_draw(options, r));
     const std::string error = image.write_png(out->temporary_path());
     if (!error.empty()) throw Output_error("cannot write '" + out->path() + "' (" + error + ")");
   }
@@ -211,7 +221,7 @@ int run(const std::vector<std::string>& arguments)
   const Clock::time_point reading_start = Clock::now();
   const Point_set points = read_input(options.input);
   const double reading_seconds = seconds_since(reading_start);
-  const Given_curves given = read_given_curves(options.render);
+  const Network given = read_given_curves(options);
   Outputs outputs(options);
 
   const Detection d = run_detection(options, points);
@@ -223,12 +233,14 @@ int run(const std::vector<std::string>& arguments)
     if (!options.quiet) report_fitting(std::cout, fitting);
   }
   if (interrupt_requested.load()) throw Interrupted();
+  const Network sampled =
+    options.samples_parametric_curves() ? fitting.network.sample(n.statistics.average_spacing) : Network();
   std::vector<Point_phase> phases;
   if (!options.points_output.empty() ||
       (!options.render_output.empty() && options.render.point_colors == Point_colors::PHASE))
     phases = classify_points(points, d.candidates, d.features, n.polylines, n.types, n.statistics.neighbor_radius);
 
-  write_outputs(options, {points, d, fitting, phases, given, reading_seconds}, outputs);
+  write_outputs(options, {points, d, fitting, sampled, phases, given, reading_seconds}, outputs);
   outputs.commit(options.quiet);
   return 0;
 }

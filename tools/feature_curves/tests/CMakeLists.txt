@@ -223,6 +223,22 @@ feature_curves_cli_test(render_given_curves 0 "wrote +.*given_curves.png" EXISTI
        --render-size 32)
 feature_curves_cli_test(render_given_curves_untyped 0 "wrote +.*untyped.png" EXISTING ${out}/untyped.png
   ARGS cube.xyz --render ${out}/untyped.png --render-curves given.polylines.txt --render-size 32)
+# --render-curves draws the -o or --parametric-polylines file of the same run
+# (from the run: the file does not exist before it), with its types.
+feature_curves_cli_test(render_own_parametric 0 "wrote +.*own_parametric.polylines.txt.*wrote +.*own_parametric.png"
+  EXISTING ${out}/own_parametric.polylines.txt ${out}/own_parametric.png
+  ARGS cube.xyz --parametric-polylines ${out}/own_parametric.polylines.txt --render ${out}/own_parametric.png
+       --render-curves ${out}/own_parametric.polylines.txt --render-size 32)
+feature_curves_cli_test(render_own_polylines 0 "wrote +.*own.png"
+  EXISTING ${out}/own.polylines.txt ${out}/own.types ${out}/own.png
+  ARGS cube.xyz -o ${out}/own.polylines.txt --types ${out}/own.types --render ${out}/own.png
+       --render-curves ${out}/own.polylines.txt --render-curve-types ${out}/own.types --render-size 32)
+feature_curves_cli_test(render_own_ply 1 "option --render-curves: '[^']*own_curves.ply' is the file of --ply of this run"
+  ABSENT ${out}/own_curves.ply ${out}/own_curves.png
+  ARGS cube.xyz --ply ${out}/own_curves.ply --render ${out}/own_curves.png --render-curves ${out}/own_curves.ply)
+feature_curves_cli_test(render_own_curves_other_types 1 "the curves of -o of this run are drawn with their own types"
+  ARGS cube.xyz -o ${out}/own_untyped.polylines.txt --render ${out}/x.png
+       --render-curves ${out}/own_untyped.polylines.txt --render-curve-types given.types)
 feature_curves_cli_test(render_missing_curves 2 "'missing.polylines.txt': no such file"
   ABSENT ${out}/missing_curves.png
   ARGS cube.xyz --render ${out}/missing_curves.png --render-curves missing.polylines.txt)
@@ -283,6 +299,13 @@ feature_curves_cli_test(bad_progress 1 "option --progress: 'sometimes' is not on
   ARGS cube.xyz -o ${out}/x.polylines.txt --progress sometimes)
 feature_curves_cli_test(same_file_twice 1 "options -o and --ply name the same file"
   ARGS cube.xyz -o ${out}/same.txt --ply ${out}/same.txt)
+# An output named with the extension of another format is refused, and nothing written.
+feature_curves_cli_test(render_named_jpg 1 "option --render: '[^']*a.jpg' ends in .jpg, but --render writes a PNG image: name it .png"
+  ABSENT ${out}/a.jpg ARGS cube.xyz --render ${out}/a.jpg)
+feature_curves_cli_test(ply_named_obj 1 "option --ply: '[^']*a.obj' ends in .obj, but --ply writes a PLY file: name it .ply"
+  ABSENT ${out}/a.obj ARGS cube.xyz --ply ${out}/a.obj)
+feature_curves_cli_test(polylines_named_ply 1 "option -o: '[^']*b.ply' ends in .ply, but -o writes polylines as text"
+  ABSENT ${out}/b.ply ARGS cube.xyz -o ${out}/b.ply)
 feature_curves_cli_test(no_output 1 "missing -o OUTPUT.polylines.txt, or another output" ARGS cube.xyz --binary)
 
 # Atomic outputs: a failed run leaves existing files as they were and no
@@ -330,6 +353,18 @@ feature_curves_file_test(parametric
   ${out}/parametric_summary.json "\"parametric_junctions\": 8\n"
   ${out}/parametric_summary.json "\"fitting\": [0-9.e+-]+\n"
   ${out}/parametric_summary.json "{\"option\": \"--parametric\", \"file\": \"[^\"]*cube.parametric.json\"}")
+# --parametric-types: the type of each sampled polyline, with which a later
+# run draws them coloured by type.
+string(REPEAT "ridge\n" 12 twelve_ridges)
+feature_curves_cli_test(parametric_types 0 "parametric +12 segments.*wrote +.*cube_sampled.types"
+  EXISTING ${out}/cube_sampled.polylines.txt ${out}/cube_sampled.types
+  ARGS cube.xyz --parametric-polylines ${out}/cube_sampled.polylines.txt --parametric-types ${out}/cube_sampled.types)
+feature_curves_file_test(parametric_types ${out}/cube_sampled.types "^${twelve_ridges}$")
+feature_curves_cli_test(render_parametric_types 0 "wrote +.*sampled_types.png"
+  EXISTING ${out}/sampled_types.png
+  ARGS cube.xyz --render ${out}/sampled_types.png --render-curves ${out}/cube_sampled.polylines.txt
+       --render-curve-types ${out}/cube_sampled.types --render-size 32)
+set_tests_properties(feature_curves_cli_render_parametric_types PROPERTIES FIXTURES_REQUIRED feature_curves_cli_parametric_types)
 # Without the parametric outputs, nothing of the fit in the summary.
 feature_curves_file_test(all_outputs_without_fit ${out}/all.json "!fitting_tolerance|parametric")
 set_tests_properties(feature_curves_cli_all_outputs_without_fit_files PROPERTIES FIXTURES_REQUIRED feature_curves_cli_all_outputs)
@@ -379,7 +414,7 @@ feature_curves_cli_test(parametric_refused_keeps_files 3 "neighbor_radius_factor
   ARGS cube.xyz --parametric ${out}/kept.parametric.json --parametric-polylines ${out}/kept_parametric.polylines.txt
        --kappa -1)
 feature_curves_cli_test(help_parametric 0
-  "Parametric curves.*--parametric FILE.*--parametric-polylines FILE.*--fitting-tolerance S.*default:[ \n]+2;[ \n]+fitting_tolerance.*--corner-angle DEG.*default:[ \n]+45;[ \n]+corner_angle.*Picture"
+  "Parametric curves.*--parametric FILE.*--parametric-polylines FILE.*--parametric-types FILE.*--fitting-tolerance S.*default:[ \n]+2;[ \n]+fitting_tolerance.*--corner-angle DEG.*default:[ \n]+45;[ \n]+corner_angle.*Picture"
   ARGS --help)
 
 # The layers of the sources (README.md): each file includes only files below it.

@@ -1,6 +1,8 @@
-// Tests of the options of the feature_curves tool: its parser (Parse_options.h),
+// Tests of the options of the feature_curves tool: its parser (Parse_options.h)
+// and its checks (Check_options.h),
 // the table of its parameters (Parameter_options.h) and its help (Help.h),
 // and that the defaults it states are the library's.
+#include "Check_options.h"
 #include "Help.h"
 #include "Parse_options.h"
 
@@ -530,8 +532,47 @@ TEST(ToolOptions, Errors)
     {{"in.xyz", "--render", "r.png", "--render-curve-types", "t"}, "needs --render-curves FILE"},
     {{"in.xyz", "-o", "a", "--json", "a"}, "options -o and --json name the same file 'a'"},
     {{"in.xyz", "--quiet"}, "missing -o OUTPUT.polylines.txt, or another output"},
+    {{"in.xyz", "-o", "a.txt", "--types", "./a.txt"}, "options -o and --types name the same file './a.txt'"},
+    // An output named with the extension of another format.
+    {{"in.xyz", "--render", "r.jpg"}, "option --render: 'r.jpg' ends in .jpg, but --render writes a PNG image: name it .png"},
+    {{"in.xyz", "--ply", "c.OBJ"}, "option --ply: 'c.OBJ' ends in .obj, but --ply writes a PLY file: name it .ply"},
+    {{"in.xyz", "--points", "p.xyz"}, "option --points: 'p.xyz' ends in .xyz, but --points writes a PLY file"},
+    {{"in.xyz", "-o", "c.json"}, "option -o: 'c.json' ends in .json, but -o writes polylines as text: name it .polylines.txt"},
+    {{"in.xyz", "--types", "t.ply"}, "option --types: 't.ply' ends in .ply, but --types writes curve types as text"},
+    {{"in.xyz", "--json", "s.txt"}, "option --json: 's.txt' ends in .txt, but --json writes JSON: name it .json"},
+    {{"in.xyz", "--parametric", "p.png"}, "option --parametric: 'p.png' ends in .png, but --parametric writes JSON"},
+    // --render-curves naming an output of the run.
+    {{"in.xyz", "--ply", "c.ply", "--render", "r.png", "--render-curves", "c.ply"},
+     "option --render-curves: 'c.ply' is the file of --ply of this run, which holds no polylines"},
+    {{"in.xyz", "-o", "c.txt", "--render", "r.png", "--render-curves", "./c.txt", "--render-curve-types", "t.types"},
+     "the curves of -o of this run are drawn with their own types"},
+    {{"in.xyz", "-o", "c.txt", "--parametric-types", "p.types", "--render", "r.png", "--render-curves", "c.txt",
+      "--render-curve-types", "p.types"},
+     "option --render-curve-types: 'p.types' is the file of --parametric-types of this run, not the types of the curves drawn"},
+    {{"in.xyz", "--types", "t.types", "--render", "r.png", "--render-curves", "old.txt", "--render-curve-types", "t.types"},
+     "'t.types' is the file of --types of this run"},
   };
   expect_complete_command_lines_refused(cases);
+}
+
+TEST(ToolOptions, NamesOfTheOutputs)
+{
+  // Extensions of the format, in any case, or that name no format, or none.
+  EXPECT_NO_THROW(check_complete(parse({"in.xyz", "-o", "c.polylines.txt", "--types", "c.types", "--ply", "C.PLY",
+                                        "--obj", "c", "--points", "p.ply", "--json", "s.JSON", "--render", "r.Png",
+                                        "--parametric", "p.json", "--parametric-polylines", "p.polylines",
+                                        "--parametric-types", "p.txt"})));
+  // The polylines of -o and --parametric-polylines of the run can be drawn.
+  const Options own = parse({"in.xyz", "-o", "c.txt", "--types", "c.types", "--parametric-polylines", "p.txt",
+                             "--render", "r.png", "--render-curves", "./p.txt"});
+  EXPECT_NO_THROW(check_complete(own));
+  EXPECT_EQ(own.output_option_of(own.render.curves_file), "--parametric-polylines");
+  EXPECT_EQ(own.output_option_of("c.types"), "--types");
+  EXPECT_EQ(own.output_option_of("elsewhere/c.txt"), "");
+  EXPECT_TRUE(own.samples_parametric_curves());
+  EXPECT_NO_THROW(check_complete(parse({"in.xyz", "-o", "c.txt", "--types", "c.types", "--render", "r.png",
+                                        "--render-curves", "c.txt", "--render-curve-types", "c.types"})));
+  EXPECT_FALSE(parse({"in.xyz", "--parametric", "p.json"}).samples_parametric_curves());
 }
 
 TEST(ToolOptions, Parametric)
@@ -551,6 +592,12 @@ TEST(ToolOptions, Parametric)
   EXPECT_FALSE(parse({"in.xyz", "-o", "a"}).fits_parametric_curves());
   EXPECT_FALSE(parse({"in.xyz", "-o", "a"}).fitting.fitting_tolerance);
   EXPECT_TRUE(parse({"in.xyz", "--parametric-polylines", "a"}).fits_parametric_curves());
+  const Options types = parse({"in.xyz", "--parametric-types=p.types", "--parametric-polylines", "p.txt"});
+  EXPECT_EQ(types.parametric_types_output, "p.types");
+  EXPECT_TRUE(types.fits_parametric_curves());
+  EXPECT_TRUE(types.samples_parametric_curves());
+  ASSERT_EQ(types.output_files().size(), 2u);
+  EXPECT_EQ(types.output_files()[1].first, std::string("--parametric-types"));
   EXPECT_EQ(parse({"--corner-angle", "179.5", "--corner-angle", "0.5"}).fitting.corner_angle, 0.5);
   EXPECT_EQ(parse({"--fitting-tolerance", "1e-3"}).fitting.fitting_tolerance, 1e-3);
   // The summary is still written last.
@@ -644,7 +691,8 @@ TEST(ToolOptions, HelpListsEveryToolOption)
                              "--render-curves WHAT", "--render-curve-types FILE", "--progress WHEN", "-q, --quiet",
                              "--version", "default: 800x800", "default: auto", "default: z", "default: plain",
                              "default: detected", "default: 30,20 and 210,20", "--parametric FILE",
-                             "--parametric-polylines FILE", "--fitting-tolerance S", "--corner-angle DEG",
+                             "--parametric-polylines FILE", "--parametric-types FILE", "--fitting-tolerance S",
+                             "--corner-angle DEG",
                              "default: 2; fitting_tolerance", "default: 45; corner_angle"})
     EXPECT_NE(flat.find(option), std::string::npos) << option;
   EXPECT_NE(help.find("\n  130  interrupted"), std::string::npos);
