@@ -23,9 +23,20 @@ struct Colors
   static constexpr Rgb candidate = {235, 195, 40};
   static constexpr Rgb feature_point = {240, 120, 20};
 
+  // The curves in the picture, lighter than any point of the same hue can be
+  // (a point is at most 0.95 of its colour, shaded), and outlined (Render.h).
+  static constexpr Rgb ridge_in_picture = {255, 50, 40};
+  static constexpr Rgb valley_in_picture = {50, 125, 255};
+
   static Rgb of(fc::Feature_type type)
   {
     return type == fc::Feature_type::RIDGE ? ridge : type == fc::Feature_type::VALLEY ? valley : no_type;
+  }
+  static Rgb in_picture(fc::Feature_type type)
+  {
+    return type == fc::Feature_type::RIDGE    ? ridge_in_picture
+           : type == fc::Feature_type::VALLEY ? valley_in_picture
+                                              : no_type;
   }
 };
 

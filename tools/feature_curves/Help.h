@@ -139,8 +139,9 @@ inline void help_parametric(Help_writer& h)
 inline void help_picture(Help_writer& h)
 {
   h.out << "\nPicture (headless: no display needed):\n";
-  h.row("--render FILE", "draw the points (shaded splats) and the curves (ridges red, valleys blue, junctions "
-                         "black) into a PNG, one view beside the other");
+  h.row("--render FILE", "draw the points (shaded splats) and the curves (ridges red, valleys blue, outlined so "
+                         "that they stand out over the points; junctions black) into a PNG, one view beside the "
+                         "other");
   h.row("--view AZ,EL", "a viewpoint: azimuth around the up axis and elevation, in degrees; repeat for more "
                         "views [default: 30,20 and 210,20]");
   h.row("--up-axis AXIS", "x, y or z: the axis that points up in the picture (the Stanford bunny and armadillo "

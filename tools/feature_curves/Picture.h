@@ -43,7 +43,8 @@ inline std::optional<std::array<double, 3>> point_color(Point_colors mode, std::
 
 /// The picture of `--render`: the points coloured as `--render-points` says,
 /// and `curves` (the detected ones, those of a file or of the fit; nullptr for
-/// none) with their junctions; a curve without a type is drawn in black.
+/// none) with their junctions, in the colours of `Colors::in_picture()`, a
+/// curve without a type in black.
 inline Image render_picture(const Render_options& r, const Point_set& points, const Detection& d,
                             const std::vector<Point_phase>& phases, const Network* curves)
 {
@@ -64,7 +65,7 @@ inline Image render_picture(const Render_options& r, const Point_set& points, co
       for (const Point_3& p : curves->polylines[c]) curve.push_back({p.x(), p.y(), p.z()});
       scene.curves.push_back(std::move(curve));
       const fc::Feature_type type = c < curves->types.size() ? curves->types[c] : fc::Feature_type::NONE;
-      scene.curve_colors.push_back(rgb(Colors::of(type)));
+      scene.curve_colors.push_back(rgb(Colors::in_picture(type)));
     }
     for (const Point_3& j : curves->junctions) scene.markers.push_back({j.x(), j.y(), j.z()});
   }

@@ -1,6 +1,7 @@
 // A small headless renderer for the command-line tool and the documentation:
-// the points as shaded splats, the curves as thick lines (ridges red, valleys
-// blue), seen from one or more viewpoints side by side, written to PNG.
+// the points as shaded splats, the curves as thick lines with an outline that
+// sets them off from any colour of the points beneath, seen from one or more
+// viewpoints side by side, written to PNG.
 #ifndef FEATURE_CURVES_TOOLS_RENDER_H
 #define FEATURE_CURVES_TOOLS_RENDER_H
 
@@ -37,6 +38,9 @@ struct Render_settings
   int up_axis = 2;                 // 0, 1, 2: x, y or z points up in the picture
   double point_radius_pixels = 0;  // 0: from the density of the points
   double curve_width_pixels = 3.0;
+  // The outline on each side of a curve, dark around a light curve and light
+  // around a dark one; below 0: a third of the curve's width, at least 1.
+  double curve_outline_pixels = -1;
 };
 
 class Image
@@ -49,6 +53,11 @@ public:
 
   int width() const { return m_width; }
   int height() const { return m_height; }
+  std::array<std::uint8_t, 3> pixel(int x, int y) const
+  {
+    const std::size_t i = 3 * (std::size_t(y) * m_width + x);
+    return {m_rgb[i], m_rgb[i + 1], m_rgb[i + 2]};
+  }
 
   void plot(int x, int y, double depth, const std::array<double, 3>& color)
   {
@@ -150,10 +159,81 @@ inline void disc(Image& image, double x, double y, double depth, double radius, 
       if (dx * dx + dy * dy <= radius * radius) image.plot(int(std::lround(x)) + dx, int(std::lround(y)) + dy, depth, color);
 }
 
+// The outline of a curve of colour `c`: near black around a light colour,
+// near white around a dark one.
+inline V3 outline_of(const V3& c)
+{
+  const double luminance = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+  return luminance < 0.25 ? V3{0.95, 0.95, 0.95} : V3{0.03, 0.03, 0.03};
+}
+
+// Discs of `radius` along every segment of `curve`, `lift` in front of it.
+inline void stroke(Image& image, const Camera& camera, const std::vector<V3>& curve, double radius, double lift,
+                   const V3& color)
+{
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    const V3 a = camera.project(curve[i - 1]), b = camera.project(curve[i]);
+    const double pixels = std::max(std::abs(b[0] - a[0]), std::abs(b[1] - a[1]));
+    const int steps = std::max(1, int(std::ceil(pixels)));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = double(s) / steps;
+      disc(image, a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) - lift, radius, color);
+    }
+  }
+}
+
+// The points as splats about as wide as the spacing of points on a surface
+// of the bounding box's size (unless set), shaded by a headlight a little
+// above the eye.
+inline void draw_points(Image& image, const Render_scene& scene, const Render_settings& settings,
+                        const Camera& camera, double extent)
+{
+  const double radius = settings.point_radius_pixels > 0
+                          ? settings.point_radius_pixels
+                          : std::max(1.0, 1.2 * camera.scale * extent * std::sqrt(0.5 / double(scene.points.size())));
+  const V3 light = {-camera.forward[0] + 0.3 * camera.up[0], -camera.forward[1] + 0.3 * camera.up[1],
+                    -camera.forward[2] + 0.3 * camera.up[2]};
+  const double light_norm = std::sqrt(dot(light, light));
+  for (std::size_t i = 0; i < scene.points.size(); ++i) {
+    const V3 q = camera.project(scene.points[i]);
+    double shade = 0.85;
+    if (!scene.normals.empty()) {
+      const V3& n = scene.normals[i];
+      const double nn = std::sqrt(dot(n, n));
+      if (nn > 0) shade = 0.25 + 0.7 * std::abs(dot(n, light)) / (nn * light_norm);
+    }
+    const V3 base = scene.colors.empty() ? V3{0.82, 0.80, 0.76} : scene.colors[i];
+    disc(image, q[0], q[1], q[2], radius, {base[0] * shade, base[1] * shade, base[2] * shade});
+  }
+}
+
+// The curves in front of the surface, so that they stay visible where they
+// lie on it: first every outline, then every curve a little further in
+// front, so that no outline covers a curve where two cross; the markers in
+// front of both.
+inline void draw_curves(Image& image, const Render_scene& scene, const Render_settings& settings,
+                        const Camera& camera, double lift)
+{
+  const double width = settings.curve_width_pixels;
+  const double outline = settings.curve_outline_pixels >= 0 ? settings.curve_outline_pixels
+                                                             : std::max(1.0, width / 3);
+  auto color_of = [&](std::size_t c) {
+    return c < scene.curve_colors.size() ? scene.curve_colors[c] : V3{0.85, 0.1, 0.1};
+  };
+  if (outline > 0)
+    for (std::size_t c = 0; c < scene.curves.size(); ++c)
+      stroke(image, camera, scene.curves[c], 0.5 * width + outline, lift, outline_of(color_of(c)));
+  for (std::size_t c = 0; c < scene.curves.size(); ++c)
+    stroke(image, camera, scene.curves[c], 0.5 * width, 1.5 * lift, color_of(c));
+  for (const V3& m : scene.markers) {
+    const V3 q = camera.project(m);
+    disc(image, q[0], q[1], q[2] - 2 * lift, width + 1.5, scene.marker_color);
+  }
+}
+
 } // namespace render_detail
 
-// Renders `scene`; the curves are drawn slightly in front of the surface so
-// that they stay visible where they lie on it.
+// Renders `scene`, one view of `settings.views` beside the other.
 inline Image render(const Render_scene& scene, const Render_settings& settings)
 {
   using namespace render_detail;
@@ -169,51 +249,13 @@ inline Image render(const Render_scene& scene, const Render_settings& settings)
     }
   const V3 center = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
   const double extent = std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
-  const double lift = 0.01 * extent;
-
   for (int v = 0; v < views; ++v) {
     const auto view = settings.views.empty() ? std::array<double, 2>{30, 20} : settings.views[std::size_t(v)];
     Image image(settings.width, settings.height);
     const Camera camera =
       make_camera(center, extent, view[0], view[1], settings.up_axis, settings.width, settings.height);
-    // Splats about as wide as the spacing of points on a surface of the
-    // bounding box's size, unless set.
-    const double radius = settings.point_radius_pixels > 0
-                            ? settings.point_radius_pixels
-                            : std::max(1.0, 1.2 * camera.scale * extent * std::sqrt(0.5 / double(scene.points.size())));
-    // A headlight a little above the eye.
-    const V3 light = {-camera.forward[0] + 0.3 * camera.up[0], -camera.forward[1] + 0.3 * camera.up[1],
-                      -camera.forward[2] + 0.3 * camera.up[2]};
-    const double light_norm = std::sqrt(dot(light, light));
-    for (std::size_t i = 0; i < scene.points.size(); ++i) {
-      const V3 q = camera.project(scene.points[i]);
-      double shade = 0.85;
-      if (!scene.normals.empty()) {
-        const V3& n = scene.normals[i];
-        const double nn = std::sqrt(dot(n, n));
-        if (nn > 0) shade = 0.25 + 0.7 * std::abs(dot(n, light)) / (nn * light_norm);
-      }
-      const V3 base = scene.colors.empty() ? V3{0.82, 0.80, 0.76} : scene.colors[i];
-      disc(image, q[0], q[1], q[2], radius, {base[0] * shade, base[1] * shade, base[2] * shade});
-    }
-    for (std::size_t c = 0; c < scene.curves.size(); ++c) {
-      const auto& curve = scene.curves[c];
-      const V3 color = c < scene.curve_colors.size() ? scene.curve_colors[c] : V3{0.85, 0.1, 0.1};
-      for (std::size_t i = 1; i < curve.size(); ++i) {
-        const V3 a = camera.project(curve[i - 1]), b = camera.project(curve[i]);
-        const double pixels = std::max(std::abs(b[0] - a[0]), std::abs(b[1] - a[1]));
-        const int steps = std::max(1, int(std::ceil(pixels)));
-        for (int s = 0; s <= steps; ++s) {
-          const double t = double(s) / steps;
-          disc(image, a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]) - lift,
-               0.5 * settings.curve_width_pixels, color);
-        }
-      }
-    }
-    for (const V3& m : scene.markers) {
-      const V3 q = camera.project(m);
-      disc(image, q[0], q[1], q[2] - 2 * lift, settings.curve_width_pixels + 1.5, scene.marker_color);
-    }
+    draw_points(image, scene, settings, camera, extent);
+    draw_curves(image, scene, settings, camera, 0.01 * extent);
     out.paste(image, v * settings.width);
   }
   return out;

@@ -4,6 +4,7 @@
 // the progress bar, the picture and the inputs.  The options are tested by
 // test_feature_curves_options.cpp.
 #include "Atomic_output.h"
+#include "Colors.h"
 #include "Curve_files.h"
 #include "Input.h"
 #include "Input_curves.h"
@@ -807,6 +808,63 @@ TEST(Render, ViewsSideBySideAndCurvesInFront)
   EXPECT_EQ((unsigned char)png[19], 180u);
   EXPECT_EQ((unsigned char)png[23], 40u);
   EXPECT_NE(image.write_png((folder / "missing" / "x.png").string()), "");
+}
+
+// A plane of points in the very colour of a curve across it, seen from above:
+// the curve stands out by its outline, dark around a light curve and light
+// around a dark one, on both sides, and keeps its colour inside.
+TEST(Render, CurvesStandOutOverPointsOfTheirColour)
+{
+  for (const std::array<double, 3> color : {std::array<double, 3>{1.0, 0.2, 0.15}, std::array<double, 3>{0.08, 0.08, 0.08}}) {
+    SCOPED_TRACE(color[0]);
+    Render_scene scene;
+    for (int i = -40; i <= 40; ++i)
+      for (int j = -40; j <= 40; ++j) {
+        scene.points.push_back({i / 40.0, j / 40.0, 0.0});
+        scene.colors.push_back(color);
+      }
+    scene.curves.push_back({{0, -1, 0}, {0, 1, 0}}); // seen from above, z up: the row y = 50
+    scene.curve_colors.push_back(color);
+    Render_settings settings;
+    settings.width = settings.height = 100;
+    settings.views = {{0, 90}};
+    settings.curve_width_pixels = 6;
+    const Image image = render(scene, settings);
+    // Down the column x = 30, far from the ends of the curve.
+    auto brightness = [&](int y) {
+      const auto p = image.pixel(30, y);
+      return (p[0] + p[1] + p[2]) / (3.0 * 255);
+    };
+    const auto core = image.pixel(30, 50);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(int(core[c]), int(std::lround(255 * color[c])));
+    const bool light = color[0] > 0.5;
+    int outlined_above = 0, outlined_below = 0;
+    for (int d = 4; d <= 7; ++d) {
+      outlined_above += light ? brightness(50 - d) < 0.1 : brightness(50 - d) > 0.9;
+      outlined_below += light ? brightness(50 + d) < 0.1 : brightness(50 + d) > 0.9;
+    }
+    EXPECT_GE(outlined_above, 2);
+    EXPECT_GE(outlined_below, 2);
+    // The points, away from the curve, shaded by 0.85 without normals.
+    EXPECT_NEAR(brightness(30), 0.85 * (color[0] + color[1] + color[2]) / 3, 0.01);
+  }
+}
+
+// The curves of the picture are lighter than any point can be drawn in the
+// same hue: a point is at most 0.95 of its colour, and on a curve it takes
+// the colour of the curve's type.
+TEST(Render, CurveColoursAreNotThoseOfThePoints)
+{
+  for (fc::Feature_type type : {fc::Feature_type::RIDGE, fc::Feature_type::VALLEY}) {
+    const Rgb curve = Colors::in_picture(type);
+    for (Point_phase phase : {Point_phase::NONE, Point_phase::CANDIDATE, Point_phase::FEATURE_POINT,
+                              Point_phase::ON_CURVE}) {
+      const Rgb point = phase_color(phase, type);
+      int difference = 0;
+      for (int c = 0; c < 3; ++c) difference = std::max(difference, std::abs(int(curve[c]) - int(0.95 * point[c])));
+      EXPECT_GE(difference, 40) << int(phase);
+    }
+  }
 }
 
 // ---------------------------------------------------------------- input
