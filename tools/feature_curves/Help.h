@@ -164,7 +164,7 @@ inline void help_running(Help_writer& h)
   h.row("--sequential", "run on one thread (default: in parallel when TBB is available)");
   h.row("--progress WHEN", "progress bar on stderr: auto (when stderr is a terminal and the run lasts more "
                            "than a second), always (on a terminal from the start, elsewhere one line per "
-                           "tenth), never [default: auto]");
+                           "tenth, 10% to 100%), never [default: auto]");
   h.row("-q, --quiet", "print nothing but errors: no report, no progress bar, no notes");
   h.row("--version", "print the version and exit");
   h.row("-h, --help", "print this help and exit");

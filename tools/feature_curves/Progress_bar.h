@@ -3,9 +3,10 @@
 //
 // The library calls the callback from whichever thread advances the run (a TBB
 // worker under Parallel_tag), never from two at once; `update()` only stores
-// the value in an atomic.  A thread of the bar's own draws it a few times a
-// second, so that drawing never slows the workers down and the bar moves on
-// (its clock) in phases that report little.
+// the value in an atomic (and, in LINES style, wakes the bar's thread when a
+// tenth is passed).  A thread of the bar's own draws it a few times a second,
+// so that drawing never slows the workers down and the bar moves on (its
+// clock) in phases that report little.
 #ifndef FEATURE_CURVES_TOOL_PROGRESS_BAR_H
 #define FEATURE_CURVES_TOOL_PROGRESS_BAR_H
 
@@ -30,7 +31,7 @@ public:
   enum class Style
   {
     TERMINAL, ///< redrawn in place with '\r', erased at the end
-    LINES     ///< one line per tenth of the run, for logs and pipes
+    LINES     ///< one line per tenth of the run (10% to 100%), for logs and pipes
   };
 
   /// Draws on `os` once `delay_seconds` have passed (nothing at all for a
@@ -51,12 +52,17 @@ public:
     if (!(advancement >= 0)) advancement = 0;
     advancement = std::min(advancement, 1.0);
     double current = m_advancement.load();
-    while (advancement > current && !m_advancement.compare_exchange_weak(current, advancement)) {
+    while (advancement > current) {
+      if (m_advancement.compare_exchange_weak(current, advancement)) {
+        if (m_style == Style::LINES && tenth_of(advancement) > tenth_of(current)) m_wake.notify_all();
+        return;
+      }
     }
   }
 
   /// Stops the drawing thread.  In TERMINAL style the bar is erased; in LINES
-  /// style a run that `completed` after the delay ends with its 100% line.
+  /// style a run that `completed` after the delay ends with the lines of the
+  /// tenths not yet printed, up to 100%.
   void finish(bool completed)
   {
     {
@@ -68,9 +74,8 @@ public:
     if (m_thread.joinable()) m_thread.join();
     if (m_style == Style::TERMINAL) {
       if (m_drawn) m_os << '\r' << std::string(m_last_width, ' ') << '\r' << std::flush;
-    } else if (completed && m_last_tenth < 10 && elapsed() >= m_delay) {
-      m_os << text(1.0, elapsed()) << '\n' << std::flush;
-      m_drawn = true;
+    } else if (completed && elapsed() >= m_delay) {
+      draw_tenths(10, elapsed());
     }
   }
 
@@ -96,6 +101,8 @@ public:
   }
 
 private:
+  static int tenth_of(double advancement) { return int(std::floor(10 * advancement + 1e-9)); }
+
   double elapsed() const
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
@@ -122,10 +129,19 @@ private:
       m_drawn = true;
       return;
     }
-    const int tenth = int(std::floor(10 * advancement + 1e-9));
-    if (tenth <= m_last_tenth) return;
-    m_last_tenth = tenth;
-    m_os << text(tenth / 10.0, seconds) << '\n' << std::flush;
+    draw_tenths(tenth_of(advancement), seconds);
+  }
+
+  // The lines of the tenths after the last one printed, up to `tenth`: each
+  // tenth gets its line, even when the run passed several between two draws.
+  void draw_tenths(int tenth, double seconds)
+  {
+    if (m_last_tenth >= tenth) return;
+    while (m_last_tenth < tenth) {
+      ++m_last_tenth;
+      m_os << text(m_last_tenth / 10.0, seconds) << '\n';
+    }
+    m_os << std::flush;
     m_drawn = true;
   }
 
@@ -138,7 +154,7 @@ private:
   std::condition_variable m_wake;
   bool m_stopping = false;
   bool m_drawn = false;
-  int m_last_tenth = -1;
+  int m_last_tenth = 0; // the last tenth printed in LINES style (none yet: 0%)
   std::size_t m_last_width = 0;
   std::thread m_thread; // last: started once every other member is ready
 };

@@ -259,8 +259,14 @@ feature_curves_cli_test(render_bad_type 2 "'bad_word.types', line 2: 'crest' is 
 feature_curves_cli_test(quiet 0 "^$" EXISTING ${out}/quiet.polylines.txt
   ARGS --config cube.cfg -o ${out}/quiet.polylines.txt --quiet)
 feature_curves_cli_test(quiet_short 0 "^$" ARGS cube.xyz -q -o ${out}/quiet_short.polylines.txt)
+# Not on a terminal: one line per tenth, 10% to 100%, each once and in
+# order, right after the report on stdout.
+set(tenth_lines "")
+foreach(percent 10 20 30 40 50 60 70 80 90)
+  string(APPEND tenth_lines "feature_curves \\[#+ +\\]  ${percent}%  [0-9.]+ s\n")
+endforeach()
 feature_curves_cli_test(progress_always 0
-  "feature_curves \\[#+\\] 100%  [0-9.]+ s\n"
+  "wrote +[^\n]*progress.polylines.txt\n${tenth_lines}feature_curves \\[#+\\] 100%  [0-9.]+ s\n$"
   ARGS cube.xyz -o ${out}/progress.polylines.txt --progress always)
 feature_curves_cli_test(progress_auto_not_a_terminal 0 "^[^%]*$"
   ARGS cube.xyz -o ${out}/progress_auto.polylines.txt)

@@ -732,6 +732,31 @@ TEST(ProgressBar, LinesOnePerTenthThenTheEnd)
   EXPECT_EQ(text.back(), '\n');
 }
 
+// A run that passes several tenths between two draws of the bar, as phase 1
+// of a short run does, still gets one line per tenth, 10% to 100%, in order.
+TEST(ProgressBar, LinesEveryTenthEvenWhenTheRunJumps)
+{
+  std::ostringstream os;
+  {
+    Progress_bar bar(os, Progress_bar::Style::LINES, 0.0, 0.005);
+    bar.update(0.05);
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    bar.update(0.65);
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    bar.update(0.97);
+    bar.finish(true);
+  }
+  std::istringstream lines(os.str());
+  std::string line;
+  int tenth = 0;
+  while (std::getline(lines, line)) {
+    ++tenth;
+    const std::string percent = (tenth < 10 ? "]  " : "] ") + std::to_string(10 * tenth) + "%";
+    EXPECT_NE(line.find(percent), std::string::npos) << line;
+  }
+  EXPECT_EQ(tenth, 10) << os.str();
+}
+
 TEST(ProgressBar, NothingForAShortRun)
 {
   std::ostringstream os;
