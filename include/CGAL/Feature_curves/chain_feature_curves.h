@@ -9,6 +9,8 @@
 #include <CGAL/Feature_curves/internal/Input_points.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
 #include <CGAL/Feature_curves/parameters.h>
+#include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
+#include <CGAL/Feature_curves/internal/chaining/Polylines.h>
 
 #include <algorithm>
 #include <array>
@@ -69,7 +71,9 @@ public:
   typedef typename GeomTraits::Vector_3 Vector_3;
   typedef std::vector<Point_3> Polyline;
 
-  explicit Curve_chainer(const Chaining_settings& settings) : m_settings(settings) {}
+  explicit Curve_chainer(const Chaining_settings& settings)
+    : m_settings(settings), m_geometry(settings.maximum_gap, settings.cone_cosine)
+  {}
 
   void run(Feature_curve_network<GeomTraits>& network)
   {
@@ -114,153 +118,23 @@ private:
     return count;
   }
 
-  struct End
-  {
-    std::size_t curve;
-    bool at_back;
-    Point_3 point;
-    Vector_3 tangent; // unit, pointing out of the curve
-  };
+  typedef chaining::End<GeomTraits> End;
+  typedef chaining::Chaining_rules Rules;
 
-  static std::array<double, 3> key(const Point_3& p)
-  {
-    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  }
+  static std::array<double, 3> key(const Point_3& p) { return chaining::point_key(p); }
+  static double length(const Vector_3& v) { return chaining::vector_length(v); }
+  static bool is_closed(const Polyline& p) { return chaining::is_closed_polyline(p); }
+  static double polyline_length(const Polyline& p) { return chaining::polyline_length(p); }
 
-  static double length(const Vector_3& v) { return std::sqrt(CGAL::to_double(v.squared_length())); }
-
-  static bool is_closed(const Polyline& p) { return p.size() >= 3 && p.front() == p.back(); }
-
-  static double polyline_length(const Polyline& p)
-  {
-    double l = 0;
-    for (std::size_t i = 1; i < p.size(); ++i) l += length(p[i] - p[i - 1]);
-    return l;
-  }
-
-  // Outward tangent at an end, from the chord to the vertex about one gap
-  // length back (a single segment is too noisy).
-  End make_end(std::size_t curve, bool at_back) const
-  {
-    const Polyline& p = m_polylines[curve];
-    const std::size_t n = p.size();
-    auto vertex = [&](std::size_t from_end) { return at_back ? p[n - 1 - from_end] : p[from_end]; };
-    const Point_3 tip = vertex(0);
-    std::size_t j = 1;
-    double reach = length(vertex(1) - tip);
-    while (j + 1 < n && reach < 0.5 * m_settings.maximum_gap) reach = length(vertex(++j) - tip);
-    Vector_3 t = tip - vertex(j);
-    const double l = length(t);
-    return End{curve, at_back, tip, l > 0 ? t / l : t};
-  }
-
-  std::vector<End> free_ends() const
-  {
-    std::vector<End> ends;
-    for (std::size_t c = 0; c < m_polylines.size(); ++c)
-      if (!is_closed(m_polylines[c])) {
-        ends.push_back(make_end(c, false));
-        ends.push_back(make_end(c, true));
-      }
-    return ends;
-  }
-
-  // Ends closer than this to a point count as reaching it; curves stop a
-  // little beside the exact crease, and near a tip that offset alone would
-  // otherwise decide the angle of the cone.
-  double tolerance() const { return m_settings.maximum_gap / 6; }
-
-  // Whether `target` lies in the cone of an end: within the gap, not behind
-  // it, and within the cone's angle or the lateral tolerance of the ray.
-  bool in_cone(const End& e, const Point_3& target) const
-  {
-    const Vector_3 v = target - e.point;
-    const double d = length(v);
-    if (d > m_settings.maximum_gap) return false;
-    const double along = CGAL::to_double(v * e.tangent);
-    if (along < -tolerance()) return false;
-    const double lateral = std::sqrt(std::max(0.0, d * d - along * along));
-    return lateral <= tolerance() || along >= m_settings.cone_cosine * d;
-  }
-
-  // The thesis' gap test: each end sees the other's tip inside its cone.
-  bool facing(const End& a, const End& b) const
-  {
-    return CGAL::to_double(a.tangent * b.tangent) < 0 && in_cone(a, b.point) && in_cone(b, a.point);
-  }
-
-  // Rays that meet (a corner): the points of closest approach of the two
-  // lines are close to each other, and lie inside both cones, ahead of both
-  // tips.  An end already at the meeting point says nothing by its direction,
-  // so it is left to `absorb_ends`.
-  bool converging(const End& a, const End& b) const
-  {
-    const double c = CGAL::to_double(a.tangent * b.tangent);
-    if (std::abs(c) > 0.94) return false; // (anti)parallel: no single meeting point
-    const Vector_3 w = a.point - b.point;
-    const double d = CGAL::to_double(a.tangent * w), e = CGAL::to_double(b.tangent * w);
-    const double s = (c * e - d) / (1 - c * c), r = (e - c * d) / (1 - c * c);
-    const double ahead = 0.05 * m_settings.maximum_gap;
-    if (s < ahead || r < ahead) return false;
-    const Point_3 on_a = a.point + s * a.tangent, on_b = b.point + r * b.tangent;
-    const Point_3 meeting = CGAL::midpoint(on_a, on_b);
-    return length(on_a - on_b) <= 2 * tolerance() && in_cone(a, meeting) && in_cone(b, meeting);
-  }
-
-  // The point nearest to the lines of `ends` in the least-squares sense.  Two
-  // facing ends (nearly parallel lines) meet half-way between their tips.
-  Point_3 junction_point(const std::vector<End>& ends) const
-  {
-    Vector_3 centroid(0, 0, 0);
-    for (const End& e : ends) centroid = centroid + (e.point - CGAL::ORIGIN);
-    const Point_3 tips = CGAL::ORIGIN + centroid / double(ends.size());
-    if (ends.size() == 2 && std::abs(CGAL::to_double(ends[0].tangent * ends[1].tangent)) > 0.94)
-      return tips;
-
-    std::array<double, 6> A = {0, 0, 0, 0, 0, 0}; // upper triangle, row by row
-    double rhs[3] = {0, 0, 0};
-    for (const End& e : ends) {
-      const double t[3] = {CGAL::to_double(e.tangent.x()), CGAL::to_double(e.tangent.y()),
-                           CGAL::to_double(e.tangent.z())};
-      const double p[3] = {CGAL::to_double(e.point.x()), CGAL::to_double(e.point.y()),
-                           CGAL::to_double(e.point.z())};
-      for (int i = 0, m = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          const double a = (i == j ? 1.0 : 0.0) - t[i] * t[j];
-          if (j >= i) A[m++] += a;
-          rhs[i] += a * p[j];
-        }
-    }
-    const double a00 = A[0], a01 = A[1], a02 = A[2], a11 = A[3], a12 = A[4], a22 = A[5];
-    const double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22, c02 = a01 * a12 - a02 * a11;
-    const double det = a00 * c00 + a01 * c01 + a02 * c02;
-    const double trace = a00 + a11 + a22;
-    // Lines all nearly parallel: no meeting point; use the tips.
-    if (!(det > 1e-6 * trace * trace * trace)) return tips;
-    const double c11 = a00 * a22 - a02 * a02, c12 = a01 * a02 - a00 * a12, c22 = a00 * a11 - a01 * a01;
-    const Point_3 junction((c00 * rhs[0] + c01 * rhs[1] + c02 * rhs[2]) / det,
-                           (c01 * rhs[0] + c11 * rhs[1] + c12 * rhs[2]) / det,
-                           (c02 * rhs[0] + c12 * rhs[1] + c22 * rhs[2]) / det);
-    for (const End& e : ends)
-      if (!(length(junction - e.point) <= m_settings.maximum_gap)) return tips;
-    return junction;
-  }
-
-  // Moves an end of a curve to `target`: replaces the tip when the target is
-  // very close to it, appends it otherwise.
   void move_end(std::size_t curve, bool at_back, const Point_3& target)
   {
-    Polyline& p = m_polylines[curve];
-    Point_3& tip = at_back ? p.back() : p.front();
-    if (length(tip - target) <= 0.1 * m_settings.maximum_gap && p.size() > 2) tip = target;
-    else if (at_back) p.push_back(target);
-    else p.insert(p.begin(), target);
+    chaining::move_polyline_end(m_polylines[curve], at_back, target, m_settings.maximum_gap);
   }
 
   // Step 1.  Returns the number of pairs of ends joined.
   std::size_t join_ends()
   {
-    std::vector<End> ends = free_ends();
+    std::vector<End> ends = m_geometry.free_ends(m_polylines);
     struct Pair_candidate
     {
       double distance;
@@ -277,9 +151,9 @@ private:
         grid.for_each_in_ball(tips[a], m_settings.maximum_gap, [&](std::size_t b) {
           if (b <= a) return;
           if (ends[a].curve == ends[b].curve &&
-              polyline_length(m_polylines[ends[a].curve]) < 2 * m_settings.maximum_gap)
+              polyline_length(m_polylines[ends[a].curve]) < Rules::shortest_self_closing * m_settings.maximum_gap)
             return; // a short curve does not close on itself
-          if (facing(ends[a], ends[b]) || converging(ends[a], ends[b]))
+          if (m_geometry.facing(ends[a], ends[b]) || m_geometry.converging(ends[a], ends[b]))
             pairs.push_back({length(ends[a].point - ends[b].point), a, b});
         });
     }
@@ -318,7 +192,7 @@ private:
       // its foot); a ridge that turns into a valley faces it.
       if (members[r].size() == 2) {
         const End &e0 = ends[members[r][0]], &e1 = ends[members[r][1]];
-        if (m_types[e0.curve] != m_types[e1.curve] && !facing(e0, e1)) {
+        if (m_types[e0.curve] != m_types[e1.curve] && !m_geometry.facing(e0, e1)) {
           --joined;
           continue;
         }
@@ -326,7 +200,7 @@ private:
       std::vector<End> cluster;
       for (std::size_t i : members[r]) cluster.push_back(ends[i]);
       clusters.push_back(members[r]);
-      points.push_back(junction_point(cluster));
+      points.push_back(m_geometry.junction_point(cluster));
     }
     std::vector<char> clustered(ends.size(), 0);
     for (const auto& c : clusters)
@@ -353,7 +227,7 @@ private:
         const double d = length(points[c] - ends[i].point);
         const bool same_curve = std::any_of(clusters[c].begin(), clusters[c].end(),
                                             [&](std::size_t j) { return ends[j].curve == ends[i].curve; });
-        if (d <= best_distance && !same_curve && in_cone(ends[i], points[c])) {
+        if (d <= best_distance && !same_curve && m_geometry.in_cone(ends[i], points[c])) {
           best = c;
           best_distance = d;
         }
@@ -376,7 +250,7 @@ private:
     }
     for (std::size_t i : cluster)
       for (std::size_t j : cluster)
-        if (length(ends[i].point - ends[j].point) > 2 * m_settings.maximum_gap) return false;
+        if (length(ends[i].point - ends[j].point) > Rules::cluster_diameter * m_settings.maximum_gap) return false;
     return true;
   }
 
@@ -444,13 +318,13 @@ private:
     };
 
     // A free end that points at the inside of a curve of its type.
-    for (const End& e : free_ends()) {
+    for (const End& e : m_geometry.free_ends(m_polylines)) {
       // A piece shorter than the gap it would bridge is no evidence of a branch.
       if (end_count.at(key(e.point)) != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
         continue;
       Split found{0, 0, 0, e.point, e.point};
       auto accept = [&](std::size_t c, std::size_t v, const Point_3& x) {
-        return m_types[c] == m_types[e.curve] && (c != e.curve || far_along_curve(e, v)) && in_cone(e, x);
+        return m_types[c] == m_types[e.curve] && (c != e.curve || far_along_curve(e, v)) && m_geometry.in_cone(e, x);
       };
       if (nearest_inside(e.point, m_settings.maximum_gap, accept, found)) splits.push_back(found);
     }
@@ -467,7 +341,8 @@ private:
       auto accept = [&](std::size_t c, std::size_t, const Point_3&) {
         return !(m_polylines[c].front() == junction || m_polylines[c].back() == junction);
       };
-      if (nearest_inside(junction, 0.5 * m_settings.maximum_gap, accept, found)) splits.push_back(found);
+      if (nearest_inside(junction, Rules::junction_on_curve * m_settings.maximum_gap, accept, found))
+        splits.push_back(found);
     }
     return apply_splits(splits, end_count);
   }
@@ -482,7 +357,7 @@ private:
       for (std::size_t i = vertex + 1; i + 1 < p.size(); ++i) along += length(p[i + 1] - p[i]);
     else
       for (std::size_t i = 0; i < vertex; ++i) along += length(p[i + 1] - p[i]);
-    return along > 3 * m_settings.maximum_gap;
+    return along > Rules::far_along_curve * m_settings.maximum_gap;
   }
 
   // Cuts the target curves and moves the ends at each split's tip onto its
@@ -495,7 +370,7 @@ private:
     // ends meeting it at about the same place).  A lone target stays at the
     // foot of its end, not at the nearest vertex: vertices of a noisy curve
     // can lie several spacings apart.
-    const double merge_distance = 0.25 * m_settings.maximum_gap;
+    const double merge_distance = Rules::t_target_merge * m_settings.maximum_gap;
     // A target on the tip of a moving end would be left behind by it.
     std::map<std::array<double, 3>, char> moving;
     for (const Split& s : splits) moving[key(s.tip)] = 1;
@@ -588,7 +463,8 @@ private:
     if (!(l2 > 0)) return false;
     const double s = CGAL::to_double((x - p) * seg) / l2;
     if (s < 0 || s > 1) return false;
-    return CGAL::to_double((p + s * seg - x).squared_length()) <= 1e-18 * l2 + 1e-300;
+    return CGAL::to_double((p + s * seg - x).squared_length()) <=
+           Rules::on_segment_squared_fraction * l2 + Rules::on_segment_squared_floor;
   }
 
   // Step 3.  Where exactly two ends meet, the two curves become one (or the
@@ -701,6 +577,7 @@ private:
   }
 
   Chaining_settings m_settings;
+  chaining::End_geometry<GeomTraits> m_geometry;
   std::vector<Polyline> m_polylines;
   std::vector<Feature_type> m_types;
 };

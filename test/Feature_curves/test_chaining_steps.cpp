@@ -1,0 +1,199 @@
+// Tests of the steps of the chainer on their own (internal/chaining/): the
+// geometry of ends against analytic answers.
+#include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
+
+#include "feature_shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace FCC = CGAL::Feature_curves::internal::chaining;
+using namespace feature_curves_testing;
+
+namespace {
+
+typedef FCC::End<Kernel> End;
+typedef FCC::End_geometry<Kernel> Geometry;
+
+const double pi = 3.14159265358979323846;
+const double gap = 4.0;
+const double cone_degrees = 30.0;
+const Geometry geometry(gap, std::cos(cone_degrees * pi / 180.0));
+
+End end_at(const Point_3& tip, const Vector_3& direction, std::size_t curve = 0)
+{
+  return End{curve, false, tip, unit(direction)};
+}
+
+// The point at distance `d` from the origin, at `degrees` from the x-axis in the xy-plane.
+Point_3 at_angle(double d, double degrees)
+{
+  const double a = degrees * pi / 180.0;
+  return Point_3(d * std::cos(a), d * std::sin(a), 0);
+}
+
+void expect_near(const Point_3& p, const Point_3& q, double tolerance)
+{
+  EXPECT_NEAR(CGAL::to_double(p.x()), CGAL::to_double(q.x()), tolerance);
+  EXPECT_NEAR(CGAL::to_double(p.y()), CGAL::to_double(q.y()), tolerance);
+  EXPECT_NEAR(CGAL::to_double(p.z()), CGAL::to_double(q.z()), tolerance);
+}
+
+void expect_near(const Vector_3& u, const Vector_3& v, double tolerance)
+{
+  expect_near(CGAL::ORIGIN + u, CGAL::ORIGIN + v, tolerance);
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// End geometry.
+
+// On an arc of radius 10 with vertices 0.05 rad apart, the chord from the
+// tip reaches half the gap (2) first at the 5th vertex (20 sin(0.025 k) >= 2
+// for k >= 4.007): the tangent is that chord, at 0.125 rad from the circle's
+// tangent at the tip, pointing out of the curve.
+TEST(ChainingEndGeometry, TangentIsTheChordAboutHalfAGapBack)
+{
+  const double radius = 10, step = 0.05;
+  const Polyline arc = circle_arc(Point_3(0, 0, 0), radius, 0.0, 40 * step, 40);
+  const End front = geometry.make_end(arc, 7, false);
+  EXPECT_EQ(front.curve, 7u);
+  EXPECT_FALSE(front.at_back);
+  EXPECT_TRUE(front.point == arc.front());
+  const double half = 0.5 * 5 * step;
+  expect_near(front.tangent, Vector_3(std::sin(half), -std::cos(half), 0), 1e-12);
+
+  // The back end at angle 2 rad: the same chord, mirrored.
+  const End back = geometry.make_end(arc, 7, true);
+  EXPECT_TRUE(back.at_back);
+  EXPECT_TRUE(back.point == arc.back());
+  const double a = 40 * step - half; // the chord's direction is the circle's tangent at its middle
+  expect_near(back.tangent, Vector_3(-std::sin(a), std::cos(a), 0), 1e-12);
+
+  // A curve shorter than half the gap: the chord to its other end.
+  const Polyline short_curve = straight_polyline(Point_3(0, 0, 0), Point_3(1, 1, 0), 0.25);
+  expect_near(geometry.make_end(short_curve, 0, false).tangent, unit(Vector_3(-1, -1, 0)), 1e-15);
+  expect_near(geometry.make_end(short_curve, 0, true).tangent, unit(Vector_3(1, 1, 0)), 1e-15);
+}
+
+TEST(ChainingEndGeometry, FreeEndsAreBothEndsOfOpenCurves)
+{
+  const std::vector<Polyline> polylines = {straight_polyline(Point_3(0, 0, 0), Point_3(3, 0, 0), 1),
+                                           circle_arc(Point_3(0, 0, 0), 1, 0, 2 * pi, 8)};
+  std::vector<Polyline> closed = polylines;
+  closed[1].back() = closed[1].front();
+  const std::vector<End> ends = geometry.free_ends(closed);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0].curve, 0u);
+  EXPECT_FALSE(ends[0].at_back);
+  EXPECT_TRUE(ends[1].at_back);
+  expect_near(ends[0].tangent, Vector_3(-1, 0, 0), 0);
+  expect_near(ends[1].tangent, Vector_3(1, 0, 0), 0);
+}
+
+// An end at the origin along +x, cone of 30 degrees, gap 4, lateral tolerance
+// 4 / 6: at 3 from the tip the angle decides, to within a millionth of a
+// degree; near the tip the lateral tolerance does, and behind the tip by no
+// more than it a point still counts.
+TEST(ChainingEndGeometry, ConeTestAtTheBoundaryAngle)
+{
+  const End e = end_at(Point_3(0, 0, 0), Vector_3(1, 0, 0));
+  const double tolerance = gap / 6;
+  EXPECT_DOUBLE_EQ(geometry.tolerance(), tolerance);
+  EXPECT_TRUE(geometry.in_cone(e, at_angle(3, cone_degrees - 1e-6)));
+  EXPECT_FALSE(geometry.in_cone(e, at_angle(3, cone_degrees + 1e-6)));
+  EXPECT_TRUE(geometry.in_cone(e, at_angle(3, -(cone_degrees - 1e-6))));
+  EXPECT_FALSE(geometry.in_cone(e, at_angle(3, -(cone_degrees + 1e-6))));
+  // Within the gap, and not beyond it.
+  EXPECT_TRUE(geometry.in_cone(e, Point_3(gap - 1e-9, 0, 0)));
+  EXPECT_FALSE(geometry.in_cone(e, Point_3(gap + 1e-9, 0, 0)));
+  // At 50 degrees, inside the lateral tolerance only.
+  EXPECT_TRUE(geometry.in_cone(e, Point_3(0.5, tolerance - 1e-9, 0)));
+  EXPECT_FALSE(geometry.in_cone(e, Point_3(0.5, tolerance + 1e-9, 0)));
+  // Behind the tip.
+  EXPECT_TRUE(geometry.in_cone(e, Point_3(-(tolerance - 1e-9), 0, 0)));
+  EXPECT_FALSE(geometry.in_cone(e, Point_3(-(tolerance + 1e-9), 0, 0)));
+}
+
+TEST(ChainingEndGeometry, FacingAndConvergingEnds)
+{
+  // Collinear ends 2 apart, pointing at each other: facing, not converging (parallel).
+  const End left = end_at(Point_3(-1, 0, 0), Vector_3(1, 0, 0), 0);
+  const End right = end_at(Point_3(1, 0, 0), Vector_3(-1, 0, 0), 1);
+  EXPECT_TRUE(geometry.facing(left, right));
+  EXPECT_FALSE(geometry.converging(left, right));
+  // Pointing away from each other: neither.
+  const End away = end_at(Point_3(1, 0, 0), Vector_3(1, 0, 0), 1);
+  EXPECT_FALSE(geometry.facing(left, away));
+
+  // Perpendicular rays meeting at (1, 1, 0), 1 ahead of both tips: converging.
+  const End a = end_at(Point_3(0, 1, 0), Vector_3(1, 0, 0), 0);
+  const End b = end_at(Point_3(1, 0, 0), Vector_3(0, 1, 0), 1);
+  EXPECT_TRUE(geometry.converging(a, b));
+  EXPECT_FALSE(geometry.facing(a, b)); // the tangents do not oppose
+  // Lifted apart by more than twice the lateral tolerance: the rays miss each other.
+  const End lifted = end_at(Point_3(1, 0, 2 * geometry.tolerance() + 1e-6), Vector_3(0, 1, 0), 1);
+  EXPECT_FALSE(geometry.converging(a, lifted));
+  const End lifted_less = end_at(Point_3(1, 0, 2 * geometry.tolerance() - 1e-6), Vector_3(0, 1, 0), 1);
+  EXPECT_TRUE(geometry.converging(a, lifted_less));
+  // Meeting behind one tip: not converging.
+  const End past = end_at(Point_3(1, 2, 0), Vector_3(0, 1, 0), 1);
+  EXPECT_FALSE(geometry.converging(a, past));
+  // Tangents at cos > 0.94 (19 degrees apart) are parallel for this test.
+  EXPECT_TRUE(Geometry::parallel(std::cos(19.0 * pi / 180.0)));
+  EXPECT_FALSE(Geometry::parallel(std::cos(20.5 * pi / 180.0)));
+  EXPECT_TRUE(Geometry::parallel(-std::cos(19.0 * pi / 180.0)));
+}
+
+// Three rays through (1, 2, 3) along non-coplanar directions, their tips 1.5
+// to 2.5 before it: the least-squares point is (1, 2, 3).
+TEST(ChainingEndGeometry, JunctionOfThreeRaysThroughAKnownPoint)
+{
+  const Point_3 j(1, 2, 3);
+  const std::vector<Vector_3> directions = {unit(Vector_3(1, 0.2, -0.1)), unit(Vector_3(-0.3, 1, 0.4)),
+                                            unit(Vector_3(0.2, -0.5, 1))};
+  const double distances[3] = {1.5, 2.0, 2.5};
+  std::vector<End> ends;
+  for (std::size_t i = 0; i < 3; ++i) ends.push_back(end_at(j - distances[i] * directions[i], directions[i], i));
+  Point_3 nearest(0, 0, 0);
+  ASSERT_TRUE(FCC::nearest_point_to_lines<Kernel>(ends, nearest));
+  expect_near(nearest, j, 1e-12);
+  expect_near(geometry.junction_point(ends), j, 1e-12);
+
+  // The same rays with their tips farther than the gap (4) from the point:
+  // the junction falls back to the centroid of the tips.
+  std::vector<End> far;
+  for (std::size_t i = 0; i < 3; ++i) far.push_back(end_at(j - (4.5 + i) * directions[i], directions[i], i));
+  const Vector_3 sum = (far[0].point - CGAL::ORIGIN) + (far[1].point - CGAL::ORIGIN) + (far[2].point - CGAL::ORIGIN);
+  expect_near(geometry.junction_point(far), CGAL::ORIGIN + sum / 3.0, 1e-12);
+}
+
+// Two skew perpendicular lines, x-axis and the line z = 1 along y: the point
+// nearest to both is the middle of their common perpendicular, (0, 0, 0.5).
+TEST(ChainingEndGeometry, JunctionOfTwoSkewRaysIsTheMiddleOfTheirCommonPerpendicular)
+{
+  const std::vector<End> ends = {end_at(Point_3(-1, 0, 0), Vector_3(1, 0, 0), 0),
+                                 end_at(Point_3(0, -1, 1), Vector_3(0, 1, 0), 1)};
+  expect_near(geometry.junction_point(ends), Point_3(0, 0, 0.5), 1e-12);
+}
+
+// Parallel rays have no meeting point: two facing ends meet half-way between
+// their tips, and three parallel lines make a singular system.
+TEST(ChainingEndGeometry, ParallelRaysMeetAtTheCentroidOfTheirTips)
+{
+  const std::vector<End> facing = {end_at(Point_3(-1, 0.1, 0), Vector_3(1, 0, 0), 0),
+                                   end_at(Point_3(2, -0.1, 0), Vector_3(-1, 0, 0), 1)};
+  expect_near(geometry.junction_point(facing), Point_3(0.5, 0, 0), 1e-15);
+
+  const std::vector<End> three = {end_at(Point_3(0, 0, 0), Vector_3(0, 0, 1), 0),
+                                  end_at(Point_3(1, 0, 0.5), Vector_3(0, 0, 1), 1),
+                                  end_at(Point_3(0, 1, 1), Vector_3(0, 0, -1), 2)};
+  Point_3 untouched(7, 7, 7);
+  EXPECT_FALSE(FCC::nearest_point_to_lines<Kernel>(three, untouched));
+  EXPECT_TRUE(untouched == Point_3(7, 7, 7));
+  expect_near(geometry.junction_point(three), Point_3(1.0 / 3, 1.0 / 3, 0.5), 1e-15);
+}
