@@ -1,6 +1,8 @@
 // Tests of the steps of the chainer on their own (internal/chaining/): the
-// geometry of ends against analytic answers.
+// geometry of ends against analytic answers, and the index of ends on
+// hand-made layouts.
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
+#include <CGAL/Feature_curves/internal/chaining/End_index.h>
 
 #include "feature_shapes.h"
 
@@ -17,6 +19,7 @@ namespace {
 
 typedef FCC::End<Kernel> End;
 typedef FCC::End_geometry<Kernel> Geometry;
+typedef FCC::End_index<Kernel> Index;
 
 const double pi = 3.14159265358979323846;
 const double gap = 4.0;
@@ -196,4 +199,57 @@ TEST(ChainingEndGeometry, ParallelRaysMeetAtTheCentroidOfTheirTips)
   EXPECT_FALSE(FCC::nearest_point_to_lines<Kernel>(three, untouched));
   EXPECT_TRUE(untouched == Point_3(7, 7, 7));
   expect_near(geometry.junction_point(three), Point_3(1.0 / 3, 1.0 / 3, 0.5), 1e-15);
+}
+
+// ---------------------------------------------------------------------------
+// The index of ends.
+
+// Three open curves meeting at P; a loop closing at Q, and a fourth curve
+// from Q to R; a two-vertex curve whose ends are both S.
+TEST(ChainingEndIndex, DegreesAtPointsWithClosedCurvesCountingTwo)
+{
+  const Point_3 P(0, 0, 0), Q(5, 0, 0), R(8, 0, 0), S(-3, 1, 0);
+  std::vector<Polyline> polylines = {
+    straight_polyline(Point_3(-2, 0, 0), P, 1), straight_polyline(P, Point_3(0, 2, 0), 1),
+    straight_polyline(Point_3(0, -2, 0), P, 1), circle_arc(Point_3(6, 0, 0), 1, pi, 3 * pi, 12),
+    straight_polyline(Q, R, 1), Polyline{S, S}};
+  polylines[3].front() = polylines[3].back() = Q;
+  const Index index(polylines);
+
+  // Points in increasing order of their coordinates.
+  ASSERT_EQ(index.size(), 7u);
+  for (std::size_t id = 1; id < index.size(); ++id)
+    EXPECT_TRUE(FCC::point_key(index.point(id - 1)) < FCC::point_key(index.point(id)));
+
+  EXPECT_EQ(index.degree_at(P), 3u);
+  EXPECT_EQ(index.degree_at(Q), 3u); // the loop brings two
+  EXPECT_EQ(index.open_degree_at(Q), 1u);
+  EXPECT_EQ(index.degree_at(R), 1u);
+  EXPECT_EQ(index.degree_at(S), 2u);
+  EXPECT_EQ(index.degree_at(Point_3(-1, 0, 0)), 0u); // an inside vertex
+  EXPECT_EQ(index.find(Point_3(-1, 0, 0)), index.size());
+
+  const std::size_t q = index.find(Q);
+  ASSERT_LT(q, index.size());
+  EXPECT_TRUE(index.is_closing_point(q));
+  EXPECT_FALSE(index.is_closing_point(index.find(P)));
+  EXPECT_FALSE(index.is_closing_point(index.find(S))); // two vertices do not close a curve
+  EXPECT_EQ(index.open_ends(q), (std::vector<Index::Curve_end>{{4, false}}));
+  // Curves in order, the front of a curve before its back.
+  EXPECT_EQ(index.open_ends(index.find(P)), (std::vector<Index::Curve_end>{{0, true}, {1, false}, {2, true}}));
+  EXPECT_EQ(index.open_ends(index.find(S)), (std::vector<Index::Curve_end>{{5, false}, {5, true}}));
+
+  // The junctions, in the order of their points: P (0, 0, 0) before Q (5, 0, 0).
+  const std::vector<Point_3> junctions = index.junctions();
+  ASSERT_EQ(junctions.size(), 2u);
+  EXPECT_TRUE(junctions[0] == P);
+  EXPECT_TRUE(junctions[1] == Q);
+}
+
+TEST(ChainingEndIndex, PolylinesOfFewerThanTwoVerticesHaveNoEnds)
+{
+  const std::vector<Polyline> polylines = {Polyline{}, Polyline{Point_3(1, 1, 1)}};
+  const Index index(polylines);
+  EXPECT_EQ(index.size(), 0u);
+  EXPECT_TRUE(index.junctions().empty());
 }

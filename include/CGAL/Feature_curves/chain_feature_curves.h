@@ -10,6 +10,7 @@
 #include <CGAL/Feature_curves/internal/Point_grid.h>
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
+#include <CGAL/Feature_curves/internal/chaining/End_index.h>
 #include <CGAL/Feature_curves/internal/chaining/Polylines.h>
 
 #include <algorithm>
@@ -98,27 +99,12 @@ public:
   // to its closing point: a curve that ends there branches off the loop.
   static std::vector<Point_3> junctions(const std::vector<Polyline>& polylines)
   {
-    std::vector<Point_3> result;
-    for (const auto& entry : count_ends(polylines))
-      if (entry.second >= 3) result.emplace_back(entry.first[0], entry.first[1], entry.first[2]);
-    return result;
+    return End_index(polylines).junctions();
   }
 
 private:
-  // The number of curve ends at each point, a closed curve bringing two to
-  // its closing point.
-  static std::map<std::array<double, 3>, std::size_t> count_ends(const std::vector<Polyline>& polylines)
-  {
-    std::map<std::array<double, 3>, std::size_t> count;
-    for (const Polyline& p : polylines) {
-      if (p.size() < 2) continue;
-      ++count[key(p.front())];
-      ++count[key(p.back())];
-    }
-    return count;
-  }
-
   typedef chaining::End<GeomTraits> End;
+  typedef chaining::End_index<GeomTraits> End_index;
   typedef chaining::Chaining_rules Rules;
 
   static std::array<double, 3> key(const Point_3& p) { return chaining::point_key(p); }
@@ -268,7 +254,7 @@ private:
   {
     // Ends that step 1 left alone: not shared with any other end, nor lying
     // at the closing point of a loop.
-    const std::map<std::array<double, 3>, std::size_t> end_count = count_ends(m_polylines);
+    const End_index ends_before(m_polylines);
 
     std::vector<Point_3> vertices;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> owner; // (curve, vertex)
@@ -320,7 +306,7 @@ private:
     // A free end that points at the inside of a curve of its type.
     for (const End& e : m_geometry.free_ends(m_polylines)) {
       // A piece shorter than the gap it would bridge is no evidence of a branch.
-      if (end_count.at(key(e.point)) != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
+      if (ends_before.degree_at(e.point) != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
         continue;
       Split found{0, 0, 0, e.point, e.point};
       auto accept = [&](std::size_t c, std::size_t v, const Point_3& x) {
@@ -331,12 +317,9 @@ private:
     // A junction of step 1 that lies on a curve passing through it: the ends
     // met where that curve runs, so it is split there and joins them.  Not
     // the closing point of a loop: the loop could not follow its ends there.
-    std::set<std::array<double, 3>> closing_points;
-    for (const Polyline& p : m_polylines)
-      if (is_closed(p)) closing_points.insert(key(p.front()));
-    for (const auto& [tip, count] : end_count) {
-      if (count < 2 || closing_points.count(tip)) continue;
-      const Point_3 junction(tip[0], tip[1], tip[2]);
+    for (std::size_t id = 0; id < ends_before.size(); ++id) {
+      if (ends_before.degree(id) < 2 || ends_before.is_closing_point(id)) continue;
+      const Point_3 junction = ends_before.point(id);
       Split found{0, 0, 0, junction, junction};
       auto accept = [&](std::size_t c, std::size_t, const Point_3&) {
         return !(m_polylines[c].front() == junction || m_polylines[c].back() == junction);
@@ -344,7 +327,7 @@ private:
       if (nearest_inside(junction, Rules::junction_on_curve * m_settings.maximum_gap, accept, found))
         splits.push_back(found);
     }
-    return apply_splits(splits, end_count);
+    return apply_splits(splits, ends_before);
   }
 
   // For a T onto the curve's own body: the target vertex must be far from the
@@ -362,9 +345,8 @@ private:
 
   // Cuts the target curves and moves the ends at each split's tip onto its
   // point.  Returns the number of T-junctions made.
-  // `end_count`: count_ends() of the curves before the cuts.
-  std::size_t apply_splits(std::vector<Split>& splits,
-                           const std::map<std::array<double, 3>, std::size_t>& end_count)
+  // `ends_before`: the index of the curves before the cuts.
+  std::size_t apply_splits(std::vector<Split>& splits, const End_index& ends_before)
   {
     // Targets on one curve closer than this share a single junction (several
     // ends meeting it at about the same place).  A lone target stays at the
@@ -395,23 +377,18 @@ private:
       std::size_t last = first;
       while (last < sorted.size() && sorted[last].curve == sorted[first].curve) ++last;
       const Polyline& p = m_polylines[sorted[first].curve];
-      const bool others_at_closing_point = is_closed(p) && end_count.at(key(p.front())) > 2;
+      const bool others_at_closing_point = is_closed(p) && ends_before.degree_at(p.front()) > 2;
       split_curve(sorted[first].curve, sorted, first, last, others_at_closing_point);
       first = last;
     }
 
     // The ends at each tip, found again once curves are cut (a tip is a free
     // end or a junction of step 1, never a cut point).
-    std::map<std::array<double, 3>, std::vector<std::pair<std::size_t, bool>>> ends_at_tip;
-    for (std::size_t c = 0; c < m_polylines.size(); ++c)
-      if (!is_closed(m_polylines[c])) {
-        ends_at_tip[key(m_polylines[c].front())].emplace_back(c, false);
-        ends_at_tip[key(m_polylines[c].back())].emplace_back(c, true);
-      }
+    const End_index ends_at_tip(m_polylines);
     for (const Split& s : sorted) {
-      const auto it = ends_at_tip.find(key(s.tip));
-      if (it == ends_at_tip.end()) continue;
-      for (const auto& [curve, at_back] : it->second) move_end(curve, at_back, s.point);
+      const std::size_t id = ends_at_tip.find(s.tip);
+      if (id == ends_at_tip.size()) continue;
+      for (const auto& [curve, at_back] : ends_at_tip.open_ends(id)) move_end(curve, at_back, s.point);
     }
     return sorted.size();
   }
@@ -476,39 +453,28 @@ private:
   // others keeping their order.
   void merge_through_points()
   {
-    typedef std::array<double, 3> Key;
-    typedef std::pair<std::size_t, bool> Curve_end; // (curve, at back), fronts before backs
-    std::map<Key, std::vector<Curve_end>> ends_at;
-    // The closing points of loops: two curves ending there branch off the
-    // loop and are not one curve through it.
-    std::set<Key> loop_points;
-    for (std::size_t c = 0; c < m_polylines.size(); ++c) {
-      const Polyline& p = m_polylines[c];
-      if (p.size() < 2) continue;
-      if (is_closed(p)) {
-        loop_points.insert(key(p.front()));
-        continue;
-      }
-      ends_at[key(p.front())].emplace_back(c, false);
-      ends_at[key(p.back())].emplace_back(c, true);
-    }
-    std::set<Key> pending;
-    for (const auto& entry : ends_at) pending.insert(pending.end(), entry.first);
+    typedef typename End_index::Curve_end Curve_end; // (curve, at back), fronts before backs
+    // The ends at each point, and the closing points of loops: two curves
+    // ending there branch off the loop and are not one curve through it.
+    End_index ends_at(m_polylines);
+    std::set<std::size_t> pending; // points, in increasing order
+    for (std::size_t id = 0; id < ends_at.size(); ++id) pending.insert(pending.end(), id);
     std::vector<char> merged_away(m_polylines.size(), 0);
     auto forget = [&](std::size_t c) { // c closed: its ends no longer count
-      loop_points.insert(key(m_polylines[c].front()));
-      for (const Key& k : {key(m_polylines[c].front()), key(m_polylines[c].back())}) {
-        auto& list = ends_at[k];
+      const std::size_t front = ends_at.find(m_polylines[c].front()), back = ends_at.find(m_polylines[c].back());
+      ends_at.add_closed_curve(front);
+      for (std::size_t id : {front, back}) {
+        auto& list = ends_at.open_ends(id);
         list.erase(std::remove_if(list.begin(), list.end(), [&](const Curve_end& e) { return e.first == c; }),
                    list.end());
-        pending.insert(k);
+        pending.insert(id);
       }
     };
     while (!pending.empty()) {
-      const Key at = *pending.begin();
+      const std::size_t at = *pending.begin();
       pending.erase(pending.begin());
-      std::vector<Curve_end>& list = ends_at[at];
-      if (list.size() != 2 || loop_points.count(at)) continue;
+      std::vector<Curve_end>& list = ends_at.open_ends(at);
+      if (list.size() != 2 || ends_at.is_closing_point(at)) continue;
       const auto [a, a_back] = list[0];
       const auto [b, b_back] = list[1];
       if (a == b) { // both ends of one curve: close it
@@ -519,8 +485,8 @@ private:
         continue;
       }
       if (m_types[a] != m_types[b]) continue;
-      const Key a_far = key(a_back ? m_polylines[a].front() : m_polylines[a].back());
-      const Key b_far = key(b_back ? m_polylines[b].front() : m_polylines[b].back());
+      const std::size_t a_far = ends_at.find(a_back ? m_polylines[a].front() : m_polylines[a].back());
+      const std::size_t b_far = ends_at.find(b_back ? m_polylines[b].front() : m_polylines[b].back());
       Polyline first = std::move(m_polylines[a]), second = std::move(m_polylines[b]);
       if (!a_back) std::reverse(first.begin(), first.end());
       if (b_back) std::reverse(second.begin(), second.end());
@@ -531,7 +497,7 @@ private:
       // a's far end is now its front, b's far end its back.
       for (const auto& [far, was, now] : {std::make_tuple(a_far, Curve_end(a, !a_back), Curve_end(a, false)),
                                           std::make_tuple(b_far, Curve_end(b, !b_back), Curve_end(a, true))}) {
-        auto& ends = ends_at[far];
+        auto& ends = ends_at.open_ends(far);
         for (Curve_end& e : ends)
           if (e == was) e = now;
         std::sort(ends.begin(), ends.end());
@@ -552,18 +518,13 @@ private:
   // Step 4.  Returns the number of curves removed.
   std::size_t remove_short_isolated()
   {
-    std::map<std::array<double, 3>, std::size_t> end_count;
-    for (const Polyline& p : m_polylines)
-      if (!is_closed(p)) {
-        ++end_count[key(p.front())];
-        ++end_count[key(p.back())];
-      }
+    const End_index ends(m_polylines);
     std::vector<Polyline> kept;
     std::vector<Feature_type> kept_types;
     std::size_t removed = 0;
     for (std::size_t c = 0; c < m_polylines.size(); ++c) {
       const Polyline& p = m_polylines[c];
-      const bool isolated = is_closed(p) || (end_count[key(p.front())] == 1 && end_count[key(p.back())] == 1);
+      const bool isolated = is_closed(p) || (ends.open_degree_at(p.front()) == 1 && ends.open_degree_at(p.back()) == 1);
       if (isolated && polyline_length(p) < m_settings.minimum_length) {
         ++removed;
         continue;
