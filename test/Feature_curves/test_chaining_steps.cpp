@@ -1,8 +1,9 @@
 // Tests of the steps of the chainer on their own (internal/chaining/): the
-// geometry of ends against analytic answers, and the index of ends on
-// hand-made layouts.
+// geometry of ends against analytic answers, the union-find against a naive
+// partition, and the index of ends on hand-made layouts.
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
 #include <CGAL/Feature_curves/internal/chaining/End_index.h>
+#include <CGAL/Feature_curves/internal/chaining/Union_find.h>
 
 #include "feature_shapes.h"
 
@@ -10,6 +11,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <random>
 #include <vector>
 
 namespace FCC = CGAL::Feature_curves::internal::chaining;
@@ -199,6 +201,57 @@ TEST(ChainingEndGeometry, ParallelRaysMeetAtTheCentroidOfTheirTips)
   EXPECT_FALSE(FCC::nearest_point_to_lines<Kernel>(three, untouched));
   EXPECT_TRUE(untouched == Point_3(7, 7, 7));
   expect_near(geometry.junction_point(three), Point_3(1.0 / 3, 1.0 / 3, 0.5), 1e-15);
+}
+
+// ---------------------------------------------------------------------------
+// Union-find.
+
+TEST(ChainingUnionFind, MembersInUnionOrderUnderTheFirstLeader)
+{
+  FCC::Union_find sets(6);
+  EXPECT_EQ(sets.size(), 6u);
+  EXPECT_TRUE(sets.unite(0, 1));
+  EXPECT_TRUE(sets.unite(2, 3));
+  EXPECT_TRUE(sets.unite(1, 3));
+  EXPECT_FALSE(sets.unite(3, 0)); // already one set
+  EXPECT_EQ(sets.members(2), (std::vector<std::size_t>{0, 1, 2, 3}));
+  EXPECT_EQ(sets.leader(3), 0u);
+  EXPECT_TRUE(sets.same_set(0, 3));
+  EXPECT_FALSE(sets.same_set(0, 4));
+  EXPECT_EQ(sets.members(5), (std::vector<std::size_t>{5}));
+
+  // A single element named first leads the union of four, although the tree
+  // of the four keeps its root (union by size).
+  const std::size_t big_root = sets.find(0);
+  EXPECT_TRUE(sets.unite(4, 0));
+  EXPECT_EQ(sets.find(4), big_root);
+  EXPECT_EQ(sets.leader(2), 4u);
+  EXPECT_EQ(sets.members(1), (std::vector<std::size_t>{4, 0, 1, 2, 3}));
+}
+
+// Random unions against a naive partition that relabels and concatenates.
+TEST(ChainingUnionFind, AgreesWithANaivePartition)
+{
+  const std::size_t n = 200;
+  FCC::Union_find sets(n);
+  std::vector<std::size_t> label(n);
+  std::vector<std::vector<std::size_t>> lists(n);
+  for (std::size_t i = 0; i < n; ++i) label[i] = i, lists[i] = {i};
+  std::mt19937 rng(42);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  for (int step = 0; step < 150; ++step) {
+    const std::size_t a = pick(rng), b = pick(rng);
+    const std::size_t la = label[a], lb = label[b];
+    EXPECT_EQ(sets.unite(a, b), la != lb);
+    if (la == lb) continue;
+    for (std::size_t i : lists[lb]) label[i] = la;
+    lists[la].insert(lists[la].end(), lists[lb].begin(), lists[lb].end());
+    lists[lb].clear();
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(sets.leader(i), label[i]) << i;
+    EXPECT_EQ(sets.members(i), lists[label[i]]) << i;
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -11,6 +11,7 @@
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
 #include <CGAL/Feature_curves/internal/chaining/End_index.h>
+#include <CGAL/Feature_curves/internal/chaining/Join_ends.h>
 #include <CGAL/Feature_curves/internal/chaining/Polylines.h>
 
 #include <algorithm>
@@ -78,20 +79,19 @@ public:
 
   void run(Feature_curve_network<GeomTraits>& network)
   {
-    m_polylines.clear();
-    m_types.clear();
+    m_curves = Feature_curve_network<GeomTraits>();
     for (std::size_t i = 0; i < network.polylines.size(); ++i)
       if (network.polylines[i].size() >= 2) {
-        m_polylines.push_back(network.polylines[i]);
-        m_types.push_back(network.types[i]);
+        m_curves.polylines.push_back(network.polylines[i]);
+        m_curves.types.push_back(network.types[i]);
       }
     Detection_statistics& stats = network.statistics;
-    stats.gaps_bridged = join_ends();
+    stats.gaps_bridged = chaining::End_joiner<GeomTraits>(m_curves, m_geometry).run();
     stats.t_junctions = m_settings.join_t_junctions ? join_t_junctions() : 0;
     merge_through_points();
     stats.short_curves_removed = remove_short_isolated();
-    network.polylines = std::move(m_polylines);
-    network.types = std::move(m_types);
+    network.polylines = std::move(m_curves.polylines);
+    network.types = std::move(m_curves.types);
     network.junctions = junctions(network.polylines);
   }
 
@@ -114,130 +114,7 @@ private:
 
   void move_end(std::size_t curve, bool at_back, const Point_3& target)
   {
-    chaining::move_polyline_end(m_polylines[curve], at_back, target, m_settings.maximum_gap);
-  }
-
-  // Step 1.  Returns the number of pairs of ends joined.
-  std::size_t join_ends()
-  {
-    std::vector<End> ends = m_geometry.free_ends(m_polylines);
-    struct Pair_candidate
-    {
-      double distance;
-      std::size_t a, b;
-    };
-    std::vector<Pair_candidate> pairs;
-    {
-      std::vector<Point_3> tips;
-      for (const End& e : ends) tips.push_back(e.point);
-      std::vector<std::uint32_t> all(tips.size());
-      std::iota(all.begin(), all.end(), 0u);
-      const Point_grid<GeomTraits> grid(tips, all, m_settings.maximum_gap);
-      for (std::size_t a = 0; a < ends.size(); ++a)
-        grid.for_each_in_ball(tips[a], m_settings.maximum_gap, [&](std::size_t b) {
-          if (b <= a) return;
-          if (ends[a].curve == ends[b].curve &&
-              polyline_length(m_polylines[ends[a].curve]) < Rules::shortest_self_closing * m_settings.maximum_gap)
-            return; // a short curve does not close on itself
-          if (m_geometry.facing(ends[a], ends[b]) || m_geometry.converging(ends[a], ends[b]))
-            pairs.push_back({length(ends[a].point - ends[b].point), a, b});
-        });
-    }
-    std::sort(pairs.begin(), pairs.end(), [](const Pair_candidate& x, const Pair_candidate& y) {
-      return std::tie(x.distance, x.a, x.b) < std::tie(y.distance, y.a, y.b);
-    });
-
-    // Clusters by union-find, closest pairs first.  A cluster never holds both
-    // ends of a curve together with other ends, and stays within two gaps.
-    std::vector<std::size_t> parent(ends.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    std::vector<std::vector<std::size_t>> members(ends.size());
-    for (std::size_t i = 0; i < ends.size(); ++i) members[i] = {i};
-    std::function<std::size_t(std::size_t)> root = [&](std::size_t i) {
-      return parent[i] == i ? i : parent[i] = root(parent[i]);
-    };
-    std::size_t joined = 0;
-    for (const Pair_candidate& pc : pairs) {
-      std::size_t ra = root(pc.a), rb = root(pc.b);
-      if (ra == rb) continue;
-      std::vector<std::size_t> merged = members[ra];
-      merged.insert(merged.end(), members[rb].begin(), members[rb].end());
-      if (!acceptable_cluster(ends, merged)) continue;
-      parent[rb] = ra;
-      members[ra] = std::move(merged);
-      members[rb].clear();
-      ++joined;
-    }
-
-    std::vector<std::vector<std::size_t>> clusters;
-    std::vector<Point_3> points;
-    for (std::size_t r = 0; r < ends.size(); ++r) {
-      if (root(r) != r || members[r].size() < 2) continue;
-      // A ridge end and a valley end whose rays merely cross, with nothing
-      // else there, are no corner (a raised ridge ends beside the valleys at
-      // its foot); a ridge that turns into a valley faces it.
-      if (members[r].size() == 2) {
-        const End &e0 = ends[members[r][0]], &e1 = ends[members[r][1]];
-        if (m_types[e0.curve] != m_types[e1.curve] && !m_geometry.facing(e0, e1)) {
-          --joined;
-          continue;
-        }
-      }
-      std::vector<End> cluster;
-      for (std::size_t i : members[r]) cluster.push_back(ends[i]);
-      clusters.push_back(members[r]);
-      points.push_back(m_geometry.junction_point(cluster));
-    }
-    std::vector<char> clustered(ends.size(), 0);
-    for (const auto& c : clusters)
-      for (std::size_t i : c) clustered[i] = 1;
-    joined += absorb_ends(ends, clustered, clusters, points);
-    for (std::size_t c = 0; c < clusters.size(); ++c)
-      for (std::size_t i : clusters[c]) move_end(ends[i].curve, ends[i].at_back, points[c]);
-    return joined;
-  }
-
-  // An end left alone that points at a junction (the junction inside its
-  // cone) joins it; so does an end whose tip already lies there, whose
-  // direction the pair tests could not judge.
-  std::size_t absorb_ends(const std::vector<End>& ends, const std::vector<char>& clustered,
-                          std::vector<std::vector<std::size_t>>& clusters,
-                          const std::vector<Point_3>& points) const
-  {
-    std::size_t absorbed = 0;
-    for (std::size_t i = 0; i < ends.size(); ++i) {
-      if (clustered[i]) continue;
-      std::size_t best = clusters.size();
-      double best_distance = m_settings.maximum_gap;
-      for (std::size_t c = 0; c < clusters.size(); ++c) {
-        const double d = length(points[c] - ends[i].point);
-        const bool same_curve = std::any_of(clusters[c].begin(), clusters[c].end(),
-                                            [&](std::size_t j) { return ends[j].curve == ends[i].curve; });
-        if (d <= best_distance && !same_curve && m_geometry.in_cone(ends[i], points[c])) {
-          best = c;
-          best_distance = d;
-        }
-      }
-      if (best < clusters.size()) {
-        clusters[best].push_back(i);
-        ++absorbed;
-      }
-    }
-    return absorbed;
-  }
-
-  bool acceptable_cluster(const std::vector<End>& ends, const std::vector<std::size_t>& cluster) const
-  {
-    if (cluster.size() > 2) {
-      std::vector<std::size_t> curves;
-      for (std::size_t i : cluster) curves.push_back(ends[i].curve);
-      std::sort(curves.begin(), curves.end());
-      if (std::adjacent_find(curves.begin(), curves.end()) != curves.end()) return false;
-    }
-    for (std::size_t i : cluster)
-      for (std::size_t j : cluster)
-        if (length(ends[i].point - ends[j].point) > Rules::cluster_diameter * m_settings.maximum_gap) return false;
-    return true;
+    chaining::move_polyline_end(m_curves.polylines[curve], at_back, target, m_settings.maximum_gap);
   }
 
   // A cut of a curve at `point` (on its segment [segment, segment + 1], at
@@ -254,17 +131,17 @@ private:
   {
     // Ends that step 1 left alone: not shared with any other end, nor lying
     // at the closing point of a loop.
-    const End_index ends_before(m_polylines);
+    const End_index ends_before(m_curves.polylines);
 
     std::vector<Point_3> vertices;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> owner; // (curve, vertex)
-    for (std::size_t c = 0; c < m_polylines.size(); ++c)
-      for (std::size_t v = 0; v < m_polylines[c].size(); ++v) {
-        vertices.push_back(m_polylines[c][v]);
+    for (std::size_t c = 0; c < m_curves.polylines.size(); ++c)
+      for (std::size_t v = 0; v < m_curves.polylines[c].size(); ++v) {
+        vertices.push_back(m_curves.polylines[c][v]);
         owner.emplace_back(std::uint32_t(c), std::uint32_t(v));
       }
     double longest_segment = 0;
-    for (const Polyline& p : m_polylines)
+    for (const Polyline& p : m_curves.polylines)
       for (std::size_t v = 1; v < p.size(); ++v) longest_segment = std::max(longest_segment, length(p[v] - p[v - 1]));
     std::vector<std::uint32_t> all(vertices.size());
     std::iota(all.begin(), all.end(), 0u);
@@ -279,7 +156,7 @@ private:
       bool any = false;
       grid.for_each_in_ball(from, reach + longest_segment, [&](std::size_t vi) {
         const std::size_t c = owner[vi].first, v = owner[vi].second;
-        const Polyline& target = m_polylines[c];
+        const Polyline& target = m_curves.polylines[c];
         if (v + 1 >= target.size()) return;
         const Point_3 &p = target[v], &q = target[v + 1];
         const Vector_3 seg = q - p;
@@ -304,13 +181,14 @@ private:
     };
 
     // A free end that points at the inside of a curve of its type.
-    for (const End& e : m_geometry.free_ends(m_polylines)) {
+    for (const End& e : m_geometry.free_ends(m_curves.polylines)) {
       // A piece shorter than the gap it would bridge is no evidence of a branch.
-      if (ends_before.degree_at(e.point) != 1 || polyline_length(m_polylines[e.curve]) < m_settings.maximum_gap)
+      if (ends_before.degree_at(e.point) != 1 || polyline_length(m_curves.polylines[e.curve]) < m_settings.maximum_gap)
         continue;
       Split found{0, 0, 0, e.point, e.point};
       auto accept = [&](std::size_t c, std::size_t v, const Point_3& x) {
-        return m_types[c] == m_types[e.curve] && (c != e.curve || far_along_curve(e, v)) && m_geometry.in_cone(e, x);
+        return m_curves.types[c] == m_curves.types[e.curve] && (c != e.curve || far_along_curve(e, v)) &&
+               m_geometry.in_cone(e, x);
       };
       if (nearest_inside(e.point, m_settings.maximum_gap, accept, found)) splits.push_back(found);
     }
@@ -322,7 +200,7 @@ private:
       const Point_3 junction = ends_before.point(id);
       Split found{0, 0, 0, junction, junction};
       auto accept = [&](std::size_t c, std::size_t, const Point_3&) {
-        return !(m_polylines[c].front() == junction || m_polylines[c].back() == junction);
+        return !(m_curves.polylines[c].front() == junction || m_curves.polylines[c].back() == junction);
       };
       if (nearest_inside(junction, Rules::junction_on_curve * m_settings.maximum_gap, accept, found))
         splits.push_back(found);
@@ -334,7 +212,7 @@ private:
   // end along the curve (else it is the curve's own tail).
   bool far_along_curve(const End& e, std::size_t vertex) const
   {
-    const Polyline& p = m_polylines[e.curve];
+    const Polyline& p = m_curves.polylines[e.curve];
     double along = 0;
     if (e.at_back)
       for (std::size_t i = vertex + 1; i + 1 < p.size(); ++i) along += length(p[i + 1] - p[i]);
@@ -376,7 +254,7 @@ private:
     while (first < sorted.size()) {
       std::size_t last = first;
       while (last < sorted.size() && sorted[last].curve == sorted[first].curve) ++last;
-      const Polyline& p = m_polylines[sorted[first].curve];
+      const Polyline& p = m_curves.polylines[sorted[first].curve];
       const bool others_at_closing_point = is_closed(p) && ends_before.degree_at(p.front()) > 2;
       split_curve(sorted[first].curve, sorted, first, last, others_at_closing_point);
       first = last;
@@ -384,7 +262,7 @@ private:
 
     // The ends at each tip, found again once curves are cut (a tip is a free
     // end or a junction of step 1, never a cut point).
-    const End_index ends_at_tip(m_polylines);
+    const End_index ends_at_tip(m_curves.polylines);
     for (const Split& s : sorted) {
       const std::size_t id = ends_at_tip.find(s.tip);
       if (id == ends_at_tip.size()) continue;
@@ -399,7 +277,7 @@ private:
   void split_curve(std::size_t curve, const std::vector<Split>& splits, std::size_t first, std::size_t last,
                    bool keep_closing_cut)
   {
-    const Polyline original = m_polylines[curve];
+    const Polyline original = m_curves.polylines[curve];
     std::vector<Polyline> pieces(1);
     auto add = [&](const Point_3& x) {
       if (pieces.back().empty() || !(pieces.back().back() == x)) pieces.back().push_back(x);
@@ -425,10 +303,10 @@ private:
       pieces.pop_back();
     }
     if (pieces.empty()) return;
-    m_polylines[curve] = pieces[0];
+    m_curves.polylines[curve] = pieces[0];
     for (std::size_t i = 1; i < pieces.size(); ++i) {
-      m_polylines.push_back(pieces[i]);
-      m_types.push_back(m_types[curve]);
+      m_curves.polylines.push_back(pieces[i]);
+      m_curves.types.push_back(m_curves.types[curve]);
     }
   }
 
@@ -456,12 +334,13 @@ private:
     typedef typename End_index::Curve_end Curve_end; // (curve, at back), fronts before backs
     // The ends at each point, and the closing points of loops: two curves
     // ending there branch off the loop and are not one curve through it.
-    End_index ends_at(m_polylines);
+    End_index ends_at(m_curves.polylines);
     std::set<std::size_t> pending; // points, in increasing order
     for (std::size_t id = 0; id < ends_at.size(); ++id) pending.insert(pending.end(), id);
-    std::vector<char> merged_away(m_polylines.size(), 0);
+    std::vector<char> merged_away(m_curves.polylines.size(), 0);
     auto forget = [&](std::size_t c) { // c closed: its ends no longer count
-      const std::size_t front = ends_at.find(m_polylines[c].front()), back = ends_at.find(m_polylines[c].back());
+      const std::size_t front = ends_at.find(m_curves.polylines[c].front());
+      const std::size_t back = ends_at.find(m_curves.polylines[c].back());
       ends_at.add_closed_curve(front);
       for (std::size_t id : {front, back}) {
         auto& list = ends_at.open_ends(id);
@@ -478,20 +357,20 @@ private:
       const auto [a, a_back] = list[0];
       const auto [b, b_back] = list[1];
       if (a == b) { // both ends of one curve: close it
-        Polyline& p = m_polylines[a];
+        Polyline& p = m_curves.polylines[a];
         p.back() = p.front();
         list.clear();
         if (is_closed(p)) forget(a);
         continue;
       }
-      if (m_types[a] != m_types[b]) continue;
-      const std::size_t a_far = ends_at.find(a_back ? m_polylines[a].front() : m_polylines[a].back());
-      const std::size_t b_far = ends_at.find(b_back ? m_polylines[b].front() : m_polylines[b].back());
-      Polyline first = std::move(m_polylines[a]), second = std::move(m_polylines[b]);
+      if (m_curves.types[a] != m_curves.types[b]) continue;
+      const std::size_t a_far = ends_at.find(a_back ? m_curves.polylines[a].front() : m_curves.polylines[a].back());
+      const std::size_t b_far = ends_at.find(b_back ? m_curves.polylines[b].front() : m_curves.polylines[b].back());
+      Polyline first = std::move(m_curves.polylines[a]), second = std::move(m_curves.polylines[b]);
       if (!a_back) std::reverse(first.begin(), first.end());
       if (b_back) std::reverse(second.begin(), second.end());
       first.insert(first.end(), second.begin() + 1, second.end());
-      m_polylines[a] = std::move(first);
+      m_curves.polylines[a] = std::move(first);
       merged_away[b] = 1;
       list.clear();
       // a's far end is now its front, b's far end its back.
@@ -503,44 +382,44 @@ private:
         std::sort(ends.begin(), ends.end());
         pending.insert(far);
       }
-      if (is_closed(m_polylines[a])) forget(a);
+      if (is_closed(m_curves.polylines[a])) forget(a);
     }
     std::size_t kept = 0;
-    for (std::size_t c = 0; c < m_polylines.size(); ++c)
+    for (std::size_t c = 0; c < m_curves.polylines.size(); ++c)
       if (!merged_away[c]) {
-        if (kept != c) m_polylines[kept] = std::move(m_polylines[c]); // not onto itself: that would empty it
-        m_types[kept++] = m_types[c];
+        // Not onto itself: that would empty it.
+        if (kept != c) m_curves.polylines[kept] = std::move(m_curves.polylines[c]);
+        m_curves.types[kept++] = m_curves.types[c];
       }
-    m_polylines.resize(kept);
-    m_types.resize(kept);
+    m_curves.polylines.resize(kept);
+    m_curves.types.resize(kept);
   }
 
   // Step 4.  Returns the number of curves removed.
   std::size_t remove_short_isolated()
   {
-    const End_index ends(m_polylines);
+    const End_index ends(m_curves.polylines);
     std::vector<Polyline> kept;
     std::vector<Feature_type> kept_types;
     std::size_t removed = 0;
-    for (std::size_t c = 0; c < m_polylines.size(); ++c) {
-      const Polyline& p = m_polylines[c];
+    for (std::size_t c = 0; c < m_curves.polylines.size(); ++c) {
+      const Polyline& p = m_curves.polylines[c];
       const bool isolated = is_closed(p) || (ends.open_degree_at(p.front()) == 1 && ends.open_degree_at(p.back()) == 1);
       if (isolated && polyline_length(p) < m_settings.minimum_length) {
         ++removed;
         continue;
       }
       kept.push_back(p);
-      kept_types.push_back(m_types[c]);
+      kept_types.push_back(m_curves.types[c]);
     }
-    m_polylines = std::move(kept);
-    m_types = std::move(kept_types);
+    m_curves.polylines = std::move(kept);
+    m_curves.types = std::move(kept_types);
     return removed;
   }
 
   Chaining_settings m_settings;
   chaining::End_geometry<GeomTraits> m_geometry;
-  std::vector<Polyline> m_polylines;
-  std::vector<Feature_type> m_types;
+  Feature_curve_network<GeomTraits> m_curves;
 };
 
 } // namespace internal
