@@ -1,8 +1,10 @@
 // Tests of the steps of the chainer on their own (internal/chaining/): the
 // geometry of ends against analytic answers, the union-find against a naive
-// partition, and the index of ends on hand-made layouts.
+// partition, the index of ends on hand-made layouts, and the splitting of
+// curves.
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
 #include <CGAL/Feature_curves/internal/chaining/End_index.h>
+#include <CGAL/Feature_curves/internal/chaining/Split_curves.h>
 #include <CGAL/Feature_curves/internal/chaining/Union_find.h>
 
 #include "feature_shapes.h"
@@ -305,4 +307,36 @@ TEST(ChainingEndIndex, PolylinesOfFewerThanTwoVerticesHaveNoEnds)
   const Index index(polylines);
   EXPECT_EQ(index.size(), 0u);
   EXPECT_TRUE(index.junctions().empty());
+}
+
+// ---------------------------------------------------------------------------
+// Splitting.
+
+TEST(ChainingSplits, PointsOnASegment)
+{
+  const Point_3 p(0, 0, 0), q(2, 2, 0);
+  EXPECT_TRUE(FCC::on_segment(p, q, Point_3(1, 1, 0)));
+  EXPECT_TRUE(FCC::on_segment(p, q, q));
+  EXPECT_FALSE(FCC::on_segment(p, q, Point_3(1, 1, 1e-6)));
+  EXPECT_FALSE(FCC::on_segment(p, q, Point_3(3, 3, 0))); // on the line, past q
+  EXPECT_FALSE(FCC::on_segment(p, p, Point_3(1, 1, 0))); // a degenerate segment holds only p
+}
+
+// A curve of four unit segments, cut at 0.5 and at 2.5 along it (and a second
+// split at 2.5 on the same point): three pieces that share the cut points.
+TEST(ChainingSplits, CurveCutIntoPiecesAtItsSplits)
+{
+  Network net = make_network({straight_polyline(Point_3(0, 0, 0), Point_3(4, 0, 0), 1)}, Feature_type::VALLEY);
+  const Index index(net.polylines);
+  typedef FCC::Split<Kernel> Split;
+  const std::vector<Split> splits = {Split{0, 0, 0.5, Point_3(0.5, 0, 0), Point_3(0.5, 3, 0)},
+                                     Split{0, 2, 0.5, Point_3(2.5, 0, 0), Point_3(2.5, 3, 0)},
+                                     Split{0, 2, 0.5, Point_3(2.5, 0, 0), Point_3(2.5, -3, 0)}};
+  FCC::Curve_splitter<Kernel>(net, index, gap).split_curve(0, splits, 0, splits.size(), false);
+  ASSERT_EQ(net.polylines.size(), 3u);
+  ASSERT_EQ(net.types.size(), 3u);
+  EXPECT_EQ(net.polylines[0], (Polyline{Point_3(0, 0, 0), Point_3(0.5, 0, 0)}));
+  EXPECT_EQ(net.polylines[1], (Polyline{Point_3(0.5, 0, 0), Point_3(1, 0, 0), Point_3(2, 0, 0), Point_3(2.5, 0, 0)}));
+  EXPECT_EQ(net.polylines[2], (Polyline{Point_3(2.5, 0, 0), Point_3(3, 0, 0), Point_3(4, 0, 0)}));
+  EXPECT_EQ(net.types[2], Feature_type::VALLEY);
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Feature_curves/internal/chaining/End_index.h>
 #include <CGAL/Feature_curves/internal/chaining/Join_ends.h>
 #include <CGAL/Feature_curves/internal/chaining/Polylines.h>
+#include <CGAL/Feature_curves/internal/chaining/T_junctions.h>
 
 #include <algorithm>
 #include <array>
@@ -87,7 +88,7 @@ public:
       }
     Detection_statistics& stats = network.statistics;
     stats.gaps_bridged = chaining::End_joiner<GeomTraits>(m_curves, m_geometry).run();
-    stats.t_junctions = m_settings.join_t_junctions ? join_t_junctions() : 0;
+    stats.t_junctions = m_settings.join_t_junctions ? chaining::T_joiner<GeomTraits>(m_curves, m_geometry).run() : 0;
     merge_through_points();
     stats.short_curves_removed = remove_short_isolated();
     network.polylines = std::move(m_curves.polylines);
@@ -103,224 +104,10 @@ public:
   }
 
 private:
-  typedef chaining::End<GeomTraits> End;
   typedef chaining::End_index<GeomTraits> End_index;
-  typedef chaining::Chaining_rules Rules;
 
-  static std::array<double, 3> key(const Point_3& p) { return chaining::point_key(p); }
-  static double length(const Vector_3& v) { return chaining::vector_length(v); }
   static bool is_closed(const Polyline& p) { return chaining::is_closed_polyline(p); }
   static double polyline_length(const Polyline& p) { return chaining::polyline_length(p); }
-
-  void move_end(std::size_t curve, bool at_back, const Point_3& target)
-  {
-    chaining::move_polyline_end(m_curves.polylines[curve], at_back, target, m_settings.maximum_gap);
-  }
-
-  // A cut of a curve at `point` (on its segment [segment, segment + 1], at
-  // `parameter`), to which the ends now at `tip` move.
-  struct Split
-  {
-    std::size_t curve, segment;
-    double parameter;
-    Point_3 point, tip;
-  };
-
-  // Step 2.  Returns the number of T-junctions made.
-  std::size_t join_t_junctions()
-  {
-    // Ends that step 1 left alone: not shared with any other end, nor lying
-    // at the closing point of a loop.
-    const End_index ends_before(m_curves.polylines);
-
-    std::vector<Point_3> vertices;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> owner; // (curve, vertex)
-    for (std::size_t c = 0; c < m_curves.polylines.size(); ++c)
-      for (std::size_t v = 0; v < m_curves.polylines[c].size(); ++v) {
-        vertices.push_back(m_curves.polylines[c][v]);
-        owner.emplace_back(std::uint32_t(c), std::uint32_t(v));
-      }
-    double longest_segment = 0;
-    for (const Polyline& p : m_curves.polylines)
-      for (std::size_t v = 1; v < p.size(); ++v) longest_segment = std::max(longest_segment, length(p[v] - p[v - 1]));
-    std::vector<std::uint32_t> all(vertices.size());
-    std::iota(all.begin(), all.end(), 0u);
-    const Point_grid<GeomTraits> grid(vertices, all, m_settings.maximum_gap);
-
-    std::vector<Split> splits;
-    // The inside point of a curve nearest to `from` that `accept` takes, if
-    // any within `reach`; never near a free end of that curve (meeting ends
-    // there is the business of step 1).
-    auto nearest_inside = [&](const Point_3& from, double reach, auto&& accept, Split& found) {
-      double best = reach;
-      bool any = false;
-      grid.for_each_in_ball(from, reach + longest_segment, [&](std::size_t vi) {
-        const std::size_t c = owner[vi].first, v = owner[vi].second;
-        const Polyline& target = m_curves.polylines[c];
-        if (v + 1 >= target.size()) return;
-        const Point_3 &p = target[v], &q = target[v + 1];
-        const Vector_3 seg = q - p;
-        const double l2 = CGAL::to_double(seg.squared_length());
-        double t = l2 > 0 ? CGAL::to_double((from - p) * seg) / l2 : 0;
-        t = std::min(1.0, std::max(0.0, t));
-        const Point_3 x = p + t * seg;
-        if (!is_closed(target) && (length(x - target.front()) < m_settings.maximum_gap ||
-                                   length(x - target.back()) < m_settings.maximum_gap))
-          return;
-        const double d = length(x - from);
-        if (d < best && accept(c, v, x)) {
-          best = d;
-          found.curve = c;
-          found.segment = v;
-          found.parameter = t;
-          found.point = x;
-          any = true;
-        }
-      });
-      return any;
-    };
-
-    // A free end that points at the inside of a curve of its type.
-    for (const End& e : m_geometry.free_ends(m_curves.polylines)) {
-      // A piece shorter than the gap it would bridge is no evidence of a branch.
-      if (ends_before.degree_at(e.point) != 1 || polyline_length(m_curves.polylines[e.curve]) < m_settings.maximum_gap)
-        continue;
-      Split found{0, 0, 0, e.point, e.point};
-      auto accept = [&](std::size_t c, std::size_t v, const Point_3& x) {
-        return m_curves.types[c] == m_curves.types[e.curve] && (c != e.curve || far_along_curve(e, v)) &&
-               m_geometry.in_cone(e, x);
-      };
-      if (nearest_inside(e.point, m_settings.maximum_gap, accept, found)) splits.push_back(found);
-    }
-    // A junction of step 1 that lies on a curve passing through it: the ends
-    // met where that curve runs, so it is split there and joins them.  Not
-    // the closing point of a loop: the loop could not follow its ends there.
-    for (std::size_t id = 0; id < ends_before.size(); ++id) {
-      if (ends_before.degree(id) < 2 || ends_before.is_closing_point(id)) continue;
-      const Point_3 junction = ends_before.point(id);
-      Split found{0, 0, 0, junction, junction};
-      auto accept = [&](std::size_t c, std::size_t, const Point_3&) {
-        return !(m_curves.polylines[c].front() == junction || m_curves.polylines[c].back() == junction);
-      };
-      if (nearest_inside(junction, Rules::junction_on_curve * m_settings.maximum_gap, accept, found))
-        splits.push_back(found);
-    }
-    return apply_splits(splits, ends_before);
-  }
-
-  // For a T onto the curve's own body: the target vertex must be far from the
-  // end along the curve (else it is the curve's own tail).
-  bool far_along_curve(const End& e, std::size_t vertex) const
-  {
-    const Polyline& p = m_curves.polylines[e.curve];
-    double along = 0;
-    if (e.at_back)
-      for (std::size_t i = vertex + 1; i + 1 < p.size(); ++i) along += length(p[i + 1] - p[i]);
-    else
-      for (std::size_t i = 0; i < vertex; ++i) along += length(p[i + 1] - p[i]);
-    return along > Rules::far_along_curve * m_settings.maximum_gap;
-  }
-
-  // Cuts the target curves and moves the ends at each split's tip onto its
-  // point.  Returns the number of T-junctions made.
-  // `ends_before`: the index of the curves before the cuts.
-  std::size_t apply_splits(std::vector<Split>& splits, const End_index& ends_before)
-  {
-    // Targets on one curve closer than this share a single junction (several
-    // ends meeting it at about the same place).  A lone target stays at the
-    // foot of its end, not at the nearest vertex: vertices of a noisy curve
-    // can lie several spacings apart.
-    const double merge_distance = Rules::t_target_merge * m_settings.maximum_gap;
-    // A target on the tip of a moving end would be left behind by it.
-    std::map<std::array<double, 3>, char> moving;
-    for (const Split& s : splits) moving[key(s.tip)] = 1;
-    std::vector<Split> kept;
-    for (const Split& s : splits)
-      if (!moving.count(key(s.point))) kept.push_back(s);
-
-    std::vector<std::size_t> order(kept.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return std::tie(kept[a].curve, kept[a].segment, kept[a].parameter, a) <
-             std::tie(kept[b].curve, kept[b].segment, kept[b].parameter, b);
-    });
-    std::vector<Split> sorted;
-    for (std::size_t i : order) sorted.push_back(kept[i]);
-    for (std::size_t i = 1; i < sorted.size(); ++i)
-      if (sorted[i].curve == sorted[i - 1].curve && length(sorted[i].point - sorted[i - 1].point) <= merge_distance)
-        sorted[i].point = sorted[i - 1].point;
-
-    std::size_t first = 0;
-    while (first < sorted.size()) {
-      std::size_t last = first;
-      while (last < sorted.size() && sorted[last].curve == sorted[first].curve) ++last;
-      const Polyline& p = m_curves.polylines[sorted[first].curve];
-      const bool others_at_closing_point = is_closed(p) && ends_before.degree_at(p.front()) > 2;
-      split_curve(sorted[first].curve, sorted, first, last, others_at_closing_point);
-      first = last;
-    }
-
-    // The ends at each tip, found again once curves are cut (a tip is a free
-    // end or a junction of step 1, never a cut point).
-    const End_index ends_at_tip(m_curves.polylines);
-    for (const Split& s : sorted) {
-      const std::size_t id = ends_at_tip.find(s.tip);
-      if (id == ends_at_tip.size()) continue;
-      for (const auto& [curve, at_back] : ends_at_tip.open_ends(id)) move_end(curve, at_back, s.point);
-    }
-    return sorted.size();
-  }
-
-  // Cuts a curve at the split points [first, last), sorted along it.  A
-  // closed curve is also cut at its closing point when other curves end
-  // there (`keep_closing_cut`): that point stays a junction.
-  void split_curve(std::size_t curve, const std::vector<Split>& splits, std::size_t first, std::size_t last,
-                   bool keep_closing_cut)
-  {
-    const Polyline original = m_curves.polylines[curve];
-    std::vector<Polyline> pieces(1);
-    auto add = [&](const Point_3& x) {
-      if (pieces.back().empty() || !(pieces.back().back() == x)) pieces.back().push_back(x);
-    };
-    std::size_t next = first;
-    for (std::size_t v = 0; v < original.size(); ++v) {
-      add(original[v]);
-      if (v + 1 == original.size()) break;
-      while (next < last && on_segment(original[v], original[v + 1], splits[next].point)) {
-        const Point_3 x = splits[next].point;
-        add(x);
-        if (pieces.back().size() >= 2) pieces.emplace_back(1, x);
-        while (next < last && splits[next].point == x) ++next;
-      }
-    }
-    while (!pieces.empty() && pieces.back().size() < 2) pieces.pop_back();
-    // A closed curve cut at one place or more opens there: its first and last
-    // pieces join through the old closing vertex, unless that is a junction.
-    if (is_closed(original) && pieces.size() >= 2 && !keep_closing_cut) {
-      Polyline joined = pieces.back();
-      joined.insert(joined.end(), pieces.front().begin() + 1, pieces.front().end());
-      pieces.front() = std::move(joined);
-      pieces.pop_back();
-    }
-    if (pieces.empty()) return;
-    m_curves.polylines[curve] = pieces[0];
-    for (std::size_t i = 1; i < pieces.size(); ++i) {
-      m_curves.polylines.push_back(pieces[i]);
-      m_curves.types.push_back(m_curves.types[curve]);
-    }
-  }
-
-  static bool on_segment(const Point_3& p, const Point_3& q, const Point_3& x)
-  {
-    if (x == p || x == q) return true;
-    const Vector_3 seg = q - p;
-    const double l2 = CGAL::to_double(seg.squared_length());
-    if (!(l2 > 0)) return false;
-    const double s = CGAL::to_double((x - p) * seg) / l2;
-    if (s < 0 || s > 1) return false;
-    return CGAL::to_double((p + s * seg - x).squared_length()) <=
-           Rules::on_segment_squared_fraction * l2 + Rules::on_segment_squared_floor;
-  }
 
   // Step 3.  Where exactly two ends meet, the two curves become one (or the
   // curve closes, if both ends are its own), taking the points in increasing
