@@ -1,9 +1,10 @@
 // Tests of the steps of the chainer on their own (internal/chaining/): the
 // geometry of ends against analytic answers, the union-find against a naive
-// partition, the index of ends on hand-made layouts, and the splitting of
-// curves.
+// partition, the index of ends on hand-made layouts, and the splitting and
+// the merging of curves.
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
 #include <CGAL/Feature_curves/internal/chaining/End_index.h>
+#include <CGAL/Feature_curves/internal/chaining/Merge_and_prune.h>
 #include <CGAL/Feature_curves/internal/chaining/Split_curves.h>
 #include <CGAL/Feature_curves/internal/chaining/Union_find.h>
 
@@ -310,7 +311,7 @@ TEST(ChainingEndIndex, PolylinesOfFewerThanTwoVerticesHaveNoEnds)
 }
 
 // ---------------------------------------------------------------------------
-// Splitting.
+// Splitting, merging and pruning.
 
 TEST(ChainingSplits, PointsOnASegment)
 {
@@ -339,4 +340,64 @@ TEST(ChainingSplits, CurveCutIntoPiecesAtItsSplits)
   EXPECT_EQ(net.polylines[1], (Polyline{Point_3(0.5, 0, 0), Point_3(1, 0, 0), Point_3(2, 0, 0), Point_3(2.5, 0, 0)}));
   EXPECT_EQ(net.polylines[2], (Polyline{Point_3(2.5, 0, 0), Point_3(3, 0, 0), Point_3(4, 0, 0)}));
   EXPECT_EQ(net.types[2], Feature_type::VALLEY);
+}
+
+// Two curves of one type whose ends meet at (3, 0, 0), the second one given
+// backwards: one curve from (0, 0, 0) to (6, 0, 0) through the shared point.
+// A curve of the other type ending at (6, 0, 0) is left alone, and so is a
+// pair of ends of different types.
+TEST(ChainingMerge, CurvesMergeThroughAPointOfDegreeTwo)
+{
+  Network net = make_network({straight_polyline(Point_3(0, 0, 0), Point_3(3, 0, 0), 1),
+                              straight_polyline(Point_3(6, 0, 0), Point_3(3, 0, 0), 1),
+                              straight_polyline(Point_3(6, 0, 0), Point_3(6, 5, 0), 1)});
+  net.types[2] = Feature_type::VALLEY;
+  FCC::Curve_merger<Kernel>(net).run();
+  ASSERT_EQ(net.polylines.size(), 2u);
+  EXPECT_EQ(net.polylines[0], straight_polyline(Point_3(0, 0, 0), Point_3(6, 0, 0), 1));
+  EXPECT_EQ(net.types[0], Feature_type::RIDGE);
+  EXPECT_EQ(net.types[1], Feature_type::VALLEY);
+}
+
+// Two half circles ending at each other's ends: merged at the first point,
+// (-1, 0, 0), they make one curve whose ends meet at (1, 0, 0), closed.
+TEST(ChainingMerge, CurvesWhoseEndsMeetCloseIntoALoop)
+{
+  const Polyline upper = circle_arc(Point_3(0, 0, 0), 1, 0, pi, 8);
+  Polyline lower = circle_arc(Point_3(0, 0, 0), 1, pi, 2 * pi, 8);
+  lower.back() = upper.front();
+  Network net = make_network({upper, lower});
+  FCC::Curve_merger<Kernel>(net).run();
+  ASSERT_EQ(net.polylines.size(), 1u);
+  EXPECT_TRUE(is_closed(net.polylines[0]));
+  EXPECT_TRUE(net.polylines[0].front() == upper.front());
+  EXPECT_EQ(net.polylines[0].size(), 17u);
+}
+
+// Two curves that end where a loop closes branch off the loop: they stay two.
+TEST(ChainingMerge, NoMergeThroughTheClosingPointOfALoop)
+{
+  Polyline loop = circle_arc(Point_3(1, 0, 0), 1, pi, 3 * pi, 16);
+  loop.front() = loop.back() = Point_3(0, 0, 0);
+  Network net = make_network({loop, straight_polyline(Point_3(-3, 0, 0), Point_3(0, 0, 0), 1),
+                              straight_polyline(Point_3(0, 0, 0), Point_3(0, 3, 0), 1)});
+  FCC::Curve_merger<Kernel>(net).run();
+  EXPECT_EQ(net.polylines.size(), 3u);
+}
+
+// Of three curves of length 2 (minimum 3): one alone is dropped, and two
+// sharing an end are kept; a closed curve of length ~6.3 is kept.
+TEST(ChainingPrune, ShortIsolatedCurvesAreDropped)
+{
+  Polyline loop = circle_arc(Point_3(10, 0, 0), 1, 0, 2 * pi, 32);
+  loop.back() = loop.front();
+  Network net = make_network({straight_polyline(Point_3(0, 0, 0), Point_3(2, 0, 0), 1),
+                              straight_polyline(Point_3(0, 5, 0), Point_3(2, 5, 0), 1),
+                              straight_polyline(Point_3(2, 5, 0), Point_3(2, 7, 0), 1), loop});
+  EXPECT_EQ(FCC::remove_short_isolated(net, 3.0), 1u);
+  ASSERT_EQ(net.polylines.size(), 3u);
+  EXPECT_TRUE(net.polylines[0].front() == Point_3(0, 5, 0));
+  EXPECT_TRUE(is_closed(net.polylines[2]));
+  EXPECT_EQ(FCC::remove_short_isolated(net, 7.0), 1u); // the loop is isolated too
+  EXPECT_EQ(net.polylines.size(), 2u);
 }

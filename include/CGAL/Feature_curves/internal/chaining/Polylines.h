@@ -1,5 +1,5 @@
 // What every step of the chainer asks of the polylines it edits: lengths,
-// closedness, the exact key of a point, and moving an end.
+// closedness, the exact key of a point, moving an end, and dropping curves.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_POLYLINES_H
 #define CGAL_FEATURE_CURVES_INTERNAL_CHAINING_POLYLINES_H
 
@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -57,6 +58,24 @@ void move_polyline_end(std::vector<Point_3>& p, bool at_back, const Point_3& tar
   if (vector_length(tip - target) <= Chaining_rules::tip_snap * maximum_gap && p.size() > 2) tip = target;
   else if (at_back) p.push_back(target);
   else p.insert(p.begin(), target);
+}
+
+// Keeps the curves c of `curves` (polylines and types) for which keep(c)
+// holds, in their order, and returns the number dropped.  keep(c) sees
+// curve c as it was: only curves before it have moved.
+template <class Network, class Keep>
+std::size_t keep_curves_if(Network& curves, const Keep& keep)
+{
+  const std::size_t n = curves.polylines.size();
+  std::size_t kept = 0;
+  for (std::size_t c = 0; c < n; ++c)
+    if (keep(c)) {
+      if (kept != c) curves.polylines[kept] = std::move(curves.polylines[c]); // not onto itself: that would empty it
+      curves.types[kept++] = curves.types[c];
+    }
+  curves.polylines.resize(kept);
+  curves.types.resize(kept);
+  return n - kept;
 }
 
 } // namespace chaining
