@@ -1,14 +1,17 @@
 // Tests of the steps of the chainer on their own (internal/chaining/): the
 // geometry of ends against analytic answers, the union-find against a naive
-// partition, the index of ends on hand-made layouts, and the splitting and
-// the merging of curves.
+// partition, the index of ends on hand-made layouts, the splitting and the
+// merging of curves, and the last step that puts junctions back on the surface.
 #include <CGAL/Feature_curves/internal/chaining/End_geometry.h>
 #include <CGAL/Feature_curves/internal/chaining/End_index.h>
+#include <CGAL/Feature_curves/internal/chaining/Junctions_on_surface.h>
 #include <CGAL/Feature_curves/internal/chaining/Merge_and_prune.h>
 #include <CGAL/Feature_curves/internal/chaining/Split_curves.h>
 #include <CGAL/Feature_curves/internal/chaining/Union_find.h>
 
 #include "feature_shapes.h"
+
+#include <CGAL/tags.h>
 
 #include <gtest/gtest.h>
 
@@ -400,4 +403,48 @@ TEST(ChainingPrune, ShortIsolatedCurvesAreDropped)
   EXPECT_TRUE(is_closed(net.polylines[2]));
   EXPECT_EQ(FCC::remove_short_isolated(net, 7.0), 1u); // the loop is isolated too
   EXPECT_EQ(net.polylines.size(), 2u);
+}
+
+// ---------------------------------------------------------------------------
+// Junctions back on the surface.
+
+// Candidates along the x-axis every 0.1; a junction 0.05 above them stays,
+// one 2 above (0.43, 0, 0) moves to the candidate (0.4, 0, 0), in the list of
+// junctions and in the curves that end there, and non-candidates are ignored.
+TEST(ChainingJunctionsOnSurface, JunctionsFarFromEveryCandidateMoveToTheNearest)
+{
+  std::vector<Point_3> points;
+  std::vector<Feature_type> candidates;
+  for (int i = 0; i <= 10; ++i) {
+    points.emplace_back(0.1 * i, 0, 0);
+    candidates.push_back(Feature_type::RIDGE);
+  }
+  points.emplace_back(0.43, 0, 1.9); // nearer, but no candidate
+  candidates.push_back(Feature_type::NONE);
+  FCC::Candidate_grid<Kernel> grid;
+  grid.build<CGAL::Sequential_tag>(points, candidates, 0.25);
+  EXPECT_EQ(grid.members.size(), 11u);
+
+  const Point_3 on(0.5, 0.05, 0), off(0.43, 0, 2);
+  Network net = make_network({Polyline{Point_3(0, 5, 0), on}, Polyline{off, Point_3(5, 5, 5)},
+                              Polyline{Point_3(-5, 0, 3), off}});
+  net.junctions = {on, off};
+  EXPECT_EQ(FCC::keep_junctions_on_surface(points, grid, 0.25, net), 1u);
+  EXPECT_TRUE(net.junctions[0] == on);
+  EXPECT_TRUE(net.junctions[1] == points[4]);
+  EXPECT_TRUE(net.polylines[0].back() == on);
+  EXPECT_TRUE(net.polylines[1].front() == points[4]);
+  EXPECT_TRUE(net.polylines[2].back() == points[4]);
+  EXPECT_TRUE(net.polylines[1].back() == Point_3(5, 5, 5));
+}
+
+TEST(ChainingJunctionsOnSurface, NoCandidatesMovesNothing)
+{
+  const std::vector<Point_3> points = {Point_3(0, 0, 0)};
+  FCC::Candidate_grid<Kernel> grid;
+  grid.build<CGAL::Sequential_tag>(points, {Feature_type::NONE}, 1.0);
+  Network net = make_network({Polyline{Point_3(0, 5, 0), Point_3(9, 9, 9)}});
+  net.junctions = {Point_3(9, 9, 9)};
+  EXPECT_EQ(FCC::keep_junctions_on_surface(points, grid, 1.0, net), 0u);
+  EXPECT_TRUE(net.junctions[0] == Point_3(9, 9, 9));
 }

@@ -69,7 +69,10 @@ struct Chaining_settings
 //  3. two curves of one type that end at the same point and nothing else
 //     ends there become one; a curve whose ends meet is closed;
 //  4. curves shorter than the minimum length that touch no other are dropped
-//     (Merge_and_prune.h).
+//     (Merge_and_prune.h);
+//  5. with the point cloud at hand, junctions off the surface move back onto
+//     it: chaining::keep_junctions_on_surface() (Junctions_on_surface.h), which
+//     the caller runs on the result.
 template <class GeomTraits>
 class Curve_chainer
 {
