@@ -12,8 +12,8 @@ namespace chaining {
 struct Chaining_rules
 {
   // The outward tangent of an end is the chord from its tip to the first
-  // vertex at least this far back (or to the other end of a shorter curve):
-  // a single segment is too noisy.
+  // vertex, counting from the tip, at least this far from it (the other end
+  // of a curve that has none): a single segment is too noisy.
   static constexpr double tangent_chord = 0.5;
 
   // Two unit tangents whose cosine exceeds this in absolute value are
@@ -35,8 +35,8 @@ struct Chaining_rules
   static constexpr double ahead = 0.05;
 
   // An end moved onto a point at most this far from its tip has its tip
-  // replaced by that point (if the curve keeps three vertices or more);
-  // farther, the point is added beyond the tip.
+  // replaced by that point (if the curve has three vertices or more);
+  // otherwise the point is added beyond the tip.
   static constexpr double tip_snap = 0.1;
 
   // Points where ends join the inside of one curve, at most this far apart

@@ -85,7 +85,7 @@ public:
   double tolerance() const { return m_gap / Chaining_rules::lateral_tolerance_divisor; }
 
   // The end of `p` (curve `curve`), its tangent along the chord to the first
-  // vertex at least Chaining_rules::tangent_chord gaps back.
+  // vertex at least Chaining_rules::tangent_chord gaps from the tip.
   End make_end(const Polyline& p, std::size_t curve, bool at_back) const
   {
     const std::size_t n = p.size();
