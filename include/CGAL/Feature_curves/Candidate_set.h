@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a `CorrelationNeighborhood` policy sees of the candidates of phase 2.
 #ifndef CGAL_FEATURE_CURVES_CANDIDATE_SET_H
 #define CGAL_FEATURE_CURVES_CANDIDATE_SET_H

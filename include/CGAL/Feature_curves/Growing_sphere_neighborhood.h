@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The reference neighbourhood of Pang & Pang (2011) for phase 2.
 #ifndef CGAL_FEATURE_CURVES_GROWING_SPHERE_NEIGHBORHOOD_H
 #define CGAL_FEATURE_CURVES_GROWING_SPHERE_NEIGHBORHOOD_H

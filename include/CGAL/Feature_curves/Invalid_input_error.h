@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The exception through which every public function of the package refuses bad input.
 #ifndef CGAL_FEATURE_CURVES_INVALID_INPUT_ERROR_H
 #define CGAL_FEATURE_CURVES_INVALID_INPUT_ERROR_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The linearity measure of phase 2, accumulated point by point.
 //
 // The thesis projects a neighbourhood onto the plane of its two largest

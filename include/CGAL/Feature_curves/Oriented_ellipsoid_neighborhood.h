@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The thesis' neighbourhood for phase 2 (its "PCA heuristic").
 #ifndef CGAL_FEATURE_CURVES_ORIENTED_ELLIPSOID_NEIGHBORHOOD_H
 #define CGAL_FEATURE_CURVES_ORIENTED_ELLIPSOID_NEIGHBORHOOD_H

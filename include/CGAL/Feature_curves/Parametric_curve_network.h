@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The output of fit_parametric_curves(): parametric segments and their junctions.
 #ifndef CGAL_FEATURE_CURVES_PARAMETRIC_CURVE_NETWORK_H
 #define CGAL_FEATURE_CURVES_PARAMETRIC_CURVE_NETWORK_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One segment of the parametric curves: a line, a circular arc or a clamped
 // cubic B-spline, with its junctions.
 #ifndef CGAL_FEATURE_CURVES_PARAMETRIC_SEGMENT_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Per-point differential quantities computed by phase 1, and the labels of the
 // later phases.
 #ifndef CGAL_FEATURE_CURVES_PRINCIPAL_CURVATURES_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // fit_parametric_curves(): lines, circular arcs and cubic B-splines fitted to
 // the polylines of a curve network, junctions kept.
 #ifndef CGAL_FEATURE_CURVES_FIT_PARAMETRIC_CURVES_H

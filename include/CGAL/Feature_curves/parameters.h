@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Named parameters of the Feature_curves package.
 //
 // CGAL 5.5.1 generates the chainable members of `CGAL::Named_function_parameters`

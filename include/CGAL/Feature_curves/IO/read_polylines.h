@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reads CGAL's polylines format, which CGAL 5.5 writes in its examples but
 // offers no public reader for.
 #ifndef CGAL_FEATURE_CURVES_IO_READ_POLYLINES_H

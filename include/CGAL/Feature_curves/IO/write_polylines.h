@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writes feature curves in CGAL's polylines format.
 #ifndef CGAL_FEATURE_CURVES_IO_WRITE_POLYLINES_H
 #define CGAL_FEATURE_CURVES_IO_WRITE_POLYLINES_H

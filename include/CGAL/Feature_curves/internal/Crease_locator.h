@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Moves a curve vertex onto the crest of the surface.
 //
 // The centroid of the band of feature points around a crease lies inside a

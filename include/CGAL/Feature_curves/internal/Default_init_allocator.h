@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // An allocator that leaves new elements of trivial types uninitialised
 // (resize() and the size constructor do not zero them), for the large
 // arrays of integers that parallel loops then fill.  Zeroing them first

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reads a user's point range through its point map into contiguous storage,
 // checks it, and merges exact duplicates (which would otherwise fill the
 // neighbourhoods of the fit with copies of one point).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Exact k-nearest-neighbour queries on a static point set, without allocation
 // per query: a kd-tree split at medians of the widest axis, small leaves with
 // their points stored contiguously, and a bounded sorted list of the best.  It returns the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The k nearest neighbours of every point, found once (exact search, the same
 // neighbours as CGAL's orthogonal k-neighbour search) and kept for the fit,
 // the normal orientation and the average spacing.

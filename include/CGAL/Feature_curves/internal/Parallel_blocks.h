@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The parallel building blocks the phases share: a loop over [0, n) cut into
 // fixed blocks and the offsets of their outputs, two tasks at once, and a sort, each run in parallel with
 // Parallel_tag and giving the same result with either tag.

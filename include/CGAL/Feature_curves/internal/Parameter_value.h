@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading a named parameter whose value may also be a `std::optional`: an
 // empty optional means "the default", as if the parameter were absent.  Tools
 // that choose at run time which parameters to set (the command-line tool)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A uniform grid over a subset of points, for the fixed-radius queries of the
 // phases 2 and 3 (candidates and feature points are a few percent of the cloud,
 // so a grid built per phase costs little and answers balls in O(1) cells).

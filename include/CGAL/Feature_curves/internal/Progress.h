@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Progress reporting and interruption through the user's `callback`, following
 // the pattern of CGAL's `jet_estimate_normals`: the callback receives the
 // advancement of the whole run in [0, 1] and stops the run by returning false.

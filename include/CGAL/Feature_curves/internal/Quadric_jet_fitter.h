@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A degree-2 jet fit with the mathematics of `CGAL::Monge_via_jet_fitting`
 // (degree 2, Monge degree 2), in fixed-size linear algebra and without
 // allocation: the same PCA frame (CGAL's own diagonalisation), the same

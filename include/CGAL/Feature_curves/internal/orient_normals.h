@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Consistent orientation of unoriented normals by propagation along a minimum
 // spanning tree of the k-neighbour graph (after Hoppe et al. 1992, as in
 // `CGAL::mst_orient_normals`), reusing the graph that phase 1 already built.

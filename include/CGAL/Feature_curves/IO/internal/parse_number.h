@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Strict, locale-independent parsing of the numbers of a text file, and the
 // whitespace-separated tokens they come in: shared by the package's readers
 // (read_polylines) and by the command-line tool (its options and its point

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The fixed rules of the chainer (phase 4).  Lengths are in units of the
 // maximum gap length, the only scale the chainer knows; the cone's angle and
 // the gap itself are parameters (Chaining_settings), not rules.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The geometry of curve ends: where an end is and where it points, what lies
 // in its cone, which ends face each other or have rays that meet, and the
 // point nearest to the rays of several ends.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Which curve ends lie at which exact point: the degrees of the curve graph.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_END_INDEX_H
 #define CGAL_FEATURE_CURVES_INTERNAL_CHAINING_END_INDEX_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Step 1 of the chainer: free ends that face each other, or whose rays meet,
 // are clustered, and the ends of a cluster move to one junction point.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_JOIN_ENDS_H

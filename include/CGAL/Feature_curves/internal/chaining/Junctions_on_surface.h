@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The last step of the chainer, for callers that have the point cloud: the
 // junctions that the chainer placed off the surface are moved back onto it.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_JUNCTIONS_ON_SURFACE_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Steps 3 and 4 of the chainer: curves merged through the points where
 // exactly two curve ends meet, then short isolated curves dropped.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_MERGE_AND_PRUNE_H

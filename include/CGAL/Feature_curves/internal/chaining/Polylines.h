@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every step of the chainer asks of the polylines it edits: lengths,
 // closedness, the exact key of a point, moving an end, and dropping curves.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_POLYLINES_H

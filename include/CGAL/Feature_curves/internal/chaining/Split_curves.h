@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cutting curves where other curves' ends join their inside (step 2 of the
 // chainer, after T_junctions.h has found where).
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_SPLIT_CURVES_H

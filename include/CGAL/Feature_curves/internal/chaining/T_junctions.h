@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Step 2 of the chainer (optional): ends joined to the inside of a curve.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_T_JUNCTIONS_H
 #define CGAL_FEATURE_CURVES_INTERNAL_CHAINING_T_JUNCTIONS_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Disjoint sets of {0, ..., n - 1}, for the clusters of joined ends.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_CHAINING_UNION_FIND_H
 #define CGAL_FEATURE_CURVES_INTERNAL_CHAINING_UNION_FIND_H

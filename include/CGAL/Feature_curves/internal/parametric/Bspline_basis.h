@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Clamped B-splines: the knot span of a parameter, the basis functions by the
 // Cox-de Boor recursion, evaluation, the derivative curve, and clamped uniform
 // knot vectors.

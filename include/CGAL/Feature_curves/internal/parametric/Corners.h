@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The corners along a polyline, where it is split before fitting.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_CORNERS_H
 #define CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_CORNERS_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Splits of a piece where its curvature changes (a straight crease running
 // tangentially into an arc), and the tangent points that place them.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_CURVATURE_SPLITS_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A piece of polyline to fit, the segment fitted to it, and the two-sided
 // distance between them.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_FITTED_SEGMENT_H

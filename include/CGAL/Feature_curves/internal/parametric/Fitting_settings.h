@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The vector type, the settings of a fit and small helpers of the parametric
 // fitter (fit_parametric_curves()), which works on Eigen vectors of doubles.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_FITTING_SETTINGS_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The jitter of the vertices of the polylines and their level of noise, which
 // the tests of the fitter compare residuals with.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_JITTER_H

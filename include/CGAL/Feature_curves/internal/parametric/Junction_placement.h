@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The junctions of the fitted segments: their meeting points, and the ends of
 // the segments moved there.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_JUNCTION_PLACEMENT_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Least-squares fits of a line, a circle and a clamped cubic B-spline to
 // flagged points.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_LEAST_SQUARES_MODELS_H

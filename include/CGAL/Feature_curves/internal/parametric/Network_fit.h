@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The parametric fit of a whole curve network: the polylines split and fitted,
 // their junctions kept, re-estimated from the fitted segments, and the ends of
 // the segments moved onto them.

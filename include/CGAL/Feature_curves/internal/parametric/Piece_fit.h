@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fitting one piece of a polyline: a line, else a circular arc (a full circle
 // for a closed loop), else a clamped cubic B-spline whose number of control
 // points Mallows' Cp chooses.

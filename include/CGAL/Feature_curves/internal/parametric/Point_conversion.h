@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The points of a kernel to and from the Eigen vectors of the parametric
 // fitter.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_POINT_CONVERSION_H

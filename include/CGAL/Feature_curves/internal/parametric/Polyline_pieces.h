@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The pieces of one polyline between its breaks (its ends, its corners, the
 // openings of a closed loop), merged, moved and split until each fits.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_POLYLINE_PIECES_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The three fitted primitives (a line segment, a circular arc, a clamped cubic
 // B-spline) as one type: points, derivatives, length, sampling and the closest
 // point.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Robust least squares: a model refitted without the points far from it, and
 // the outliers and acceptance of the fit.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_PARAMETRIC_ROBUST_FIT_H

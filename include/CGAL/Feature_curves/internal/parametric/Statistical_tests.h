@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The statistical tests of the parametric fitter: the test of lack of fit of a
 // model against the jitter of the vertices, and the F-test of an arc against a
 // line.
