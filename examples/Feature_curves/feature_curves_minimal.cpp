@@ -1,7 +1,9 @@
 // The smallest use of the package: the feature curves of a sampled cube, with
-// every parameter at its default.
+// every parameter at its default, then with a few of them set.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
+#include <CGAL/Feature_curves/parameters.h>
+#include <CGAL/property_map.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -36,5 +38,19 @@ int main()
 
   // The 12 edges of the cube are ridges; curves meet at its 8 corners.
   std::cout << curves.junctions.size() << " junctions" << std::endl;
-  return curves.empty() ? EXIT_FAILURE : EXIT_SUCCESS;
+
+  // With parameters: CGAL's (here point_map, the default made explicit) and
+  // the package's.  CGAL 5.5's packs have a member for each of CGAL's
+  // parameters only, so two of the package's cannot be chained with `.`
+  // (`ridge_threshold(2.0).join_t_junctions(false)` does not compile): the
+  // packs are joined with combine().
+  //! [Combine]
+  namespace FC = CGAL::Feature_curves;
+  const auto tuned = FC::detect_feature_curves(
+    points, FC::parameters::combine(CGAL::parameters::point_map(CGAL::Identity_property_map<Point_3>()),
+                                    FC::parameters::ridge_threshold(2.0),
+                                    FC::parameters::join_t_junctions(false)));
+  std::cout << tuned.size() << " feature curves with a ridge threshold of 2 and no T-junctions" << std::endl;
+  //! [Combine]
+  return curves.empty() || tuned.empty() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

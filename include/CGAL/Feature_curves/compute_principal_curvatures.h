@@ -59,33 +59,64 @@ inline void check_fit_parameters(const Detection_parameters& p)
   \tparam PointRange a range of items that `point_map` maps to `Point_3`.
 
   \param points the input points
-  \param np optional named parameters:
+  \param np optional named parameters, CGAL's (`CGAL::parameters`) and the package's
+  (`CGAL::Feature_curves::parameters`), joined with
+  `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
+  `std::optional`, an empty one meaning the default:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{the position of each item of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
+      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
+        `CGAL::Point_set_3`, its point map}
+    \cgalParamNEnd
     \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals that fix the orientation; their length does not matter.
-        They also keep each fit on its side of a thin wall: neighbours whose normal points
-        more than 120 degrees away from the point's are left out of its fit (and of the
-        noise estimate).  Without them the normals of the fit are oriented along a minimum
-        spanning tree of the neighbour graph, the highest point's normal pointing to +z.}
+      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
+        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
+        whose normal points more than 120 degrees away are left out of the fit (and of the noise
+        estimate)}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
+      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
+        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
+        `CGAL::Point_set_3` with normals, its normal map}
     \cgalParamNEnd
-    \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
-    \cgalParamNBegin{number_of_neighbors}
-      \cgalParamDescription{k, the points of each fit, the point itself included}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise estimated as sigma
-        (median residual of the fits) and the average spacing s, k = 24 sigma / (0.1 s) when
-        sigma > 0.1 s, at most 256}
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the point type of `point_map`
+        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
     \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting} \cgalParamDefault{2} \cgalParamNEnd
-    \cgalParamNBegin{degree_monge} \cgalParamDefault{2} \cgalParamNEnd
+    \fcParamNBegin{number_of_neighbors}
+      \cgalParamDescription{`k`, the points of each jet fit, the point itself included (phase 1)}
+      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
+        10000}
+      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
+        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
+    \cgalParamNEnd
+    \cgalParamNBegin{degree_fitting}
+      \cgalParamDescription{the degree of the jet fitted at each point (phase 1)}
+      \cgalParamType{an integer in [2, 4]}
+      \cgalParamDefault{2}
+    \cgalParamNEnd
+    \cgalParamNBegin{degree_monge}
+      \cgalParamDescription{the degree of the Monge form read from the jet}
+      \cgalParamType{an integer in [2, `degree_fitting`]}
+      \cgalParamDefault{2}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
-      \cgalParamDescription{`std::function<bool(double)>` told the advancement; returning
-        `false` stops the computation, which then returns an empty vector.}
+      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the
+        computation, which then returns an empty vector}
+      \cgalParamType{`std::function<bool(double)>`}
+      \cgalParamDefault{none: no progress reported}
     \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \returns one `Principal_curvatures` per input point, in input order.  Exact
-  duplicates of a point get the values of its first occurrence.
+  \returns one `Principal_curvatures<GeomTraits>` per input point, in input
+  order, where `GeomTraits` is the type of `geom_traits`: by default the
+  kernel of the points of `point_map` (`CGAL::Kernel_traits<Point_3>::Kernel`).
+  Exact duplicates of a point get the values of its first occurrence.
   \throws Invalid_input_error on empty input, non-finite coordinates or normals,
   fewer distinct points than the jet needs, or parameters out of range.
 */
@@ -95,7 +126,11 @@ template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRan
           , class = std::enable_if_t<!std::is_same<NP, Detection_parameters>::value>
 #endif
           >
+#ifdef DOXYGEN_RUNNING
+std::vector<Principal_curvatures<GeomTraits>>
+#else
 std::vector<Principal_curvatures<typename internal::Input_traits<PointRange, NP>::Geom_traits>>
+#endif
 compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::parameters::default_values())
 {
   typedef typename internal::Input_traits<PointRange, NP>::Geom_traits GT;
@@ -120,12 +155,48 @@ compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::para
 
   \param points the input points
   \param parameters the output of `resolve_detection_parameters()` on `points`
-  \param np optional named parameters: `point_map`, `normal_map`, `geom_traits`, `callback`
-  (as above); the others are taken from `parameters`.
+  \returns as the call above.
+  \param np optional named parameters (the others are taken from `parameters`):
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{the position of each item of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
+      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
+        `CGAL::Point_set_3`, its point map}
+    \cgalParamNEnd
+    \cgalParamNBegin{normal_map}
+      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
+        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
+        whose normal points more than 120 degrees away are left out of the fit (and of the noise
+        estimate)}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
+      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
+        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
+        `CGAL::Point_set_3` with normals, its normal map}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the point type of `point_map`
+        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the
+        computation, which then returns an empty vector}
+      \cgalParamType{`std::function<bool(double)>`}
+      \cgalParamDefault{none: no progress reported}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange,
           class NP = CGAL::parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+std::vector<Principal_curvatures<GeomTraits>>
+#else
 std::vector<Principal_curvatures<typename internal::Input_traits<PointRange, NP>::Geom_traits>>
+#endif
 compute_principal_curvatures(const PointRange& points, const Detection_parameters& parameters,
                              const NP& np = CGAL::parameters::default_values())
 {

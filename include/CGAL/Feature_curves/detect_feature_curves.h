@@ -79,47 +79,170 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   `std::vector<Point_3>`, a vector of point-normal pairs with maps, a `CGAL::Point_set_3`.
 
   \param points the input points
-  \param np optional named parameters (CGAL's and `CGAL::Feature_curves::parameters`,
-  joined with `parameters::combine()`):
+  \param np optional named parameters, CGAL's (`CGAL::parameters`) and the package's
+  (`CGAL::Feature_curves::parameters`), joined with
+  `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
+  `std::optional`, an empty one meaning the default:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map} \cgalParamDefault{`CGAL::Identity_property_map`} \cgalParamNEnd
+    \cgalParamNBegin{point_map}
+      \cgalParamDescription{the position of each item of `points`}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
+      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
+        `CGAL::Point_set_3`, its point map}
+    \cgalParamNEnd
     \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals fixing the orientation (ridge = convex for them), and
-        keeping each fit on its side of a thin wall (neighbours whose normal points more than
-        120 degrees away are left out).  Without them, the fitted normals are oriented along
-        a minimum spanning tree, the highest point's normal towards +z (outward on closed
-        surfaces).}
+      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
+        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
+        whose normal points more than 120 degrees away are left out of the fit (and of the noise
+        estimate)}
+      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
+      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
+        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
+        `CGAL::Point_set_3` with normals, its normal map}
     \cgalParamNEnd
-    \cgalParamNBegin{geom_traits} \cgalParamDefault{the kernel of the point type} \cgalParamNEnd
-    \cgalParamNBegin{number_of_neighbors} \cgalParamDescription{k of the jet fit} \cgalParamDefault{24} \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting} \cgalParamDefault{2} \cgalParamNEnd
-    \cgalParamNBegin{degree_monge} \cgalParamDefault{2} \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius} \cgalParamDescription{omega} \cgalParamDefault{kappa times the average spacing} \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius_factor} \cgalParamDescription{kappa} \cgalParamDefault{2.5} \cgalParamNEnd
-    \cgalParamNBegin{ridge_threshold} \cgalParamDescription{upper_bound, > 0} \cgalParamDefault{0.5 / omega, times (k / 24)^(1/4) when k > 24} \cgalParamNEnd
-    \cgalParamNBegin{valley_threshold} \cgalParamDescription{lower_bound, < 0} \cgalParamDefault{-0.5 / omega, times (k / 24)^(1/4) when k > 24} \cgalParamNEnd
-    \cgalParamNBegin{neighborhood_policy} \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`} \cgalParamNEnd
-    \cgalParamNBegin{correlation_threshold} \cgalParamDescription{sigma_min} \cgalParamDefault{0.75} \cgalParamNEnd
-    \cgalParamNBegin{correlation_radius} \cgalParamDescription{delta} \cgalParamDefault{3 omega} \cgalParamNEnd
-    \cgalParamNBegin{ellipsoid_ratio} \cgalParamDescription{c} \cgalParamDefault{0.5} \cgalParamNEnd
-    \cgalParamNBegin{gap_cone_angle} \cgalParamDescription{xi, degrees} \cgalParamDefault{30} \cgalParamNEnd
-    \cgalParamNBegin{maximum_gap_length} \cgalParamDefault{4 omega} \cgalParamNEnd
-    \cgalParamNBegin{join_t_junctions} \cgalParamDefault{true} \cgalParamNEnd
-    \cgalParamNBegin{minimum_curve_length} \cgalParamDefault{3 omega} \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
+      \cgalParamType{a model of `Kernel`}
+      \cgalParamDefault{the kernel of the point type of `point_map`
+        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
+    \cgalParamNEnd
+    \fcParamNBegin{number_of_neighbors}
+      \cgalParamDescription{`k`, the points of each jet fit, the point itself included (phase 1)}
+      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
+        10000}
+      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
+        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
+    \cgalParamNEnd
+    \cgalParamNBegin{degree_fitting}
+      \cgalParamDescription{the degree of the jet fitted at each point (phase 1)}
+      \cgalParamType{an integer in [2, 4]}
+      \cgalParamDefault{2}
+    \cgalParamNEnd
+    \cgalParamNBegin{degree_monge}
+      \cgalParamDescription{the degree of the Monge form read from the jet}
+      \cgalParamType{an integer in [2, `degree_fitting`]}
+      \cgalParamDefault{2}
+    \cgalParamNEnd
+    \cgalParamNBegin{neighbor_radius}
+      \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
+        3}
+      \cgalParamType{`double`, a positive finite length}
+      \cgalParamDefault{`neighbor_radius_factor` times the average spacing s, times `sqrt(k / 24)`
+        when the noise raised `k` above 24}
+    \cgalParamNEnd
+    \fcParamNBegin{neighbor_radius_factor}
+      \cgalParamDescription{kappa, the default omega divided by the average spacing}
+      \cgalParamType{`double`, positive and finite}
+      \cgalParamDefault{2.5}
+    \cgalParamNEnd
+    \fcParamNBegin{ridge_threshold}
+      \cgalParamDescription{the curvature above which a point is a ridge candidate (the thesis'
+        `upper_bound`), in the inverse unit of the data; `+infinity` finds no ridges (phase 1)}
+      \cgalParamType{`double`, positive}
+      \cgalParamDefault{`0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
+    \cgalParamNEnd
+    \fcParamNBegin{valley_threshold}
+      \cgalParamDescription{the curvature below which a point is a valley candidate (the thesis'
+        `lower_bound`); `-infinity` finds no valleys}
+      \cgalParamType{`double`, negative}
+      \cgalParamDefault{`-0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
+    \cgalParamNEnd
+    \fcParamNBegin{neighborhood_policy}
+      \cgalParamDescription{the neighbourhood in which phase 2 measures the linearity of each
+        candidate's neighbours}
+      \cgalParamType{a model of `CorrelationNeighborhood`: `Oriented_ellipsoid_neighborhood` or
+        `Growing_sphere_neighborhood`}
+      \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`}
+    \cgalParamNEnd
+    \fcParamNBegin{correlation_threshold}
+      \cgalParamDescription{sigma_min, the linearity that a candidate's neighbourhood needs for it
+        to be kept (phase 2)}
+      \cgalParamType{`double` in [0, 1]}
+      \cgalParamDefault{0.75}
+    \cgalParamNEnd
+    \fcParamNBegin{correlation_radius}
+      \cgalParamDescription{delta, the size of the neighbourhood of phase 2}
+      \cgalParamType{`double`, a positive finite length}
+      \cgalParamDefault{`3 omega`}
+    \cgalParamNEnd
+    \fcParamNBegin{ellipsoid_ratio}
+      \cgalParamDescription{c, the short axes of the oriented ellipsoid over its long one}
+      \cgalParamType{`double` in (0, 1]}
+      \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \fcParamNBegin{gap_cone_angle}
+      \cgalParamDescription{xi, the half-angle, in degrees, of the cone around its tangent in which
+        a curve end looks for another (phase 4)}
+      \cgalParamType{`double` in (0, 90)}
+      \cgalParamDefault{30}
+    \cgalParamNEnd
+    \fcParamNBegin{maximum_gap_length}
+      \cgalParamDescription{the longest gap that phase 4 bridges}
+      \cgalParamType{`double`, a positive finite length}
+      \cgalParamDefault{`4 omega`}
+    \cgalParamNEnd
+    \fcParamNBegin{join_t_junctions}
+      \cgalParamDescription{whether phase 4 joins an end that points at the inside of another curve
+        of its type to it (a T-junction)}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
+    \cgalParamNEnd
+    \fcParamNBegin{minimum_curve_length}
+      \cgalParamDescription{curves shorter than this that touch no other curve are dropped (phase
+        4)}
+      \cgalParamType{`double`, a non-negative finite length}
+      \cgalParamDefault{`3 omega`}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
-      \cgalParamDescription{`std::function<bool(double)>`, told the advancement in [0, 1];
-        returning `false` stops the run: the result is then empty with
-        `statistics.interrupted` set, and no property map is written.}
+      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the run: the
+        result is then empty with `statistics.interrupted` set, and no property map is written
+        (under `CGAL::Parallel_tag` it is called from a worker thread)}
+      \cgalParamType{`std::function<bool(double)>`}
+      \cgalParamDefault{none: no progress reported}
     \cgalParamNEnd
-    \cgalParamNBegin{principal_curvatures_map} \cgalParamDescription{output, value `Principal_curvatures`} \cgalParamNEnd
-    \cgalParamNBegin{candidate_map} \cgalParamDescription{output, value `Feature_type` after phase 1} \cgalParamNEnd
-    \cgalParamNBegin{feature_point_map} \cgalParamDescription{output, value `Feature_type` after phase 2} \cgalParamNEnd
+    \fcParamNBegin{principal_curvatures_map}
+      \cgalParamDescription{output: receives the principal curvatures and directions of each item}
+      \cgalParamType{a model of `WritablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`), not its index, and whose value type is
+        `Principal_curvatures<GeomTraits>`}
+      \cgalParamDefault{none: not written}
+    \cgalParamNEnd
+    \fcParamNBegin{candidate_map}
+      \cgalParamDescription{output: receives the type of each item after phase 1
+        (`Feature_type::NONE` when it is no candidate)}
+      \cgalParamType{a model of `WritablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`), not its index, and whose value type is `Feature_type`}
+      \cgalParamDefault{none: not written}
+    \cgalParamNEnd
+    \fcParamNBegin{feature_point_map}
+      \cgalParamDescription{output: receives the type of each item after phase 2
+        (`Feature_type::NONE` when it is no feature point)}
+      \cgalParamType{a model of `WritablePropertyMap` whose key type is the value type of
+        `PointRange` (an item of `points`), not its index, and whose value type is `Feature_type`}
+      \cgalParamDefault{none: not written}
+    \cgalParamNEnd
   \cgalNamedParamsEnd
 
-  \returns the curve network; a flat or featureless cloud gives no curves.
+  \returns the curve network, a `Feature_curve_network<GeomTraits>` where
+  `GeomTraits` is the type of `geom_traits`: by default the kernel of the
+  points of `point_map` (`CGAL::Kernel_traits<Point_3>::Kernel`), such as
+  `CGAL::Exact_predicates_inexact_constructions_kernel` for its `Point_3`.  A
+  flat or featureless cloud gives no curves.
   \throws Invalid_input_error on empty input, fewer distinct points than the
   fit needs, non-finite coordinates or normals, and parameters out of range.
 */
+#ifdef DOXYGEN_RUNNING
+// The declaration as documented, which the manual's page quotes between
+// these markers: the return type named as the reference explains it.
+// [Signature]
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange,
+          class NP = CGAL::parameters::Default_named_parameters>
+Feature_curve_network<GeomTraits>
+detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters::default_values());
+// [Signature]
+#else
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange,
           class NP = CGAL::parameters::Default_named_parameters>
 Feature_curve_network<typename internal::Input_traits<PointRange, NP>::Geom_traits>
@@ -203,6 +326,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   internal::write_point_map(points, np, internal_np::feature_point_map, features, input.input.unique_index);
   return result;
 }
+#endif // DOXYGEN_RUNNING
 
 } // namespace Feature_curves
 } // namespace CGAL

@@ -152,21 +152,21 @@ Parametric_segment<GeomTraits> to_segment(const Fitted_segment& f, Feature_type 
          `detect_feature_curves()`), the unit of the tolerance
   \param np optional named parameters of `CGAL::Feature_curves::parameters`:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{fitting_tolerance}
-      \cgalParamDescription{the largest distance, both ways, between a fitted segment and its piece of
-        polyline (outliers excepted), in average spacings; it should exceed about three times the
+    \fcParamNBegin{fitting_tolerance}
+      \cgalParamDescription{the largest distance, both ways, between a fitted segment and its piece
+        of polyline (outliers excepted), in average spacings; it should exceed about three times the
         noise of the vertices}
-      \cgalParamType{double, positive}
-      \cgalParamDefault{2.0}
+      \cgalParamType{`double`, positive}
+      \cgalParamDefault{2}
     \cgalParamNEnd
-    \cgalParamNBegin{corner_angle}
+    \fcParamNBegin{corner_angle}
       \cgalParamDescription{the turn, in degrees, above which a polyline is split at a corner}
-      \cgalParamType{double, in (0, 180)}
+      \cgalParamType{`double` in (0, 180)}
       \cgalParamDefault{45}
     \cgalParamNEnd
-    \cgalParamNBegin{maximum_control_points}
-      \cgalParamDescription{the most control points a B-spline may get}
-      \cgalParamType{std::size_t, at least 4}
+    \fcParamNBegin{maximum_control_points}
+      \cgalParamDescription{the most control points a fitted B-spline may get}
+      \cgalParamType{`std::size_t`, at least 4}
       \cgalParamDefault{50}
     \cgalParamNEnd
   \cgalNamedParamsEnd
@@ -178,10 +178,13 @@ Parametric_segment<GeomTraits> to_segment(const Fitted_segment& f, Feature_type 
   range, when the numbers of polylines and of types differ, or when a polyline
   has fewer than two distinct vertices or a non-finite coordinate.
 */
+// The declaration that the manual's page quotes, between these markers.
+// [Signature]
 template <class GeomTraits, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Parametric_curve_network<GeomTraits>
 fit_parametric_curves(const Feature_curve_network<GeomTraits>& curves, double average_spacing,
                       const NamedParameters& np = CGAL::parameters::default_values())
+// [Signature]
 {
   using namespace internal::parametric;
   const Fitting_settings settings = fitting_settings(np, average_spacing);

@@ -54,43 +54,48 @@ using CGAL::parameters::is_default_parameter;
 /// \addtogroup PkgFeatureCurvesNamedParameters
 /// @{
 
-/// Number `k` of nearest neighbours of each point, the point itself included,
-/// used by the jet fit of phase 1.
+/** Number `k` of nearest neighbours of each point, the point itself included,
+    used by the jet fit of phase 1. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(number_of_neighbors)
-/// Factor kappa of the default `neighbor_radius` (omega = kappa * average spacing).
+/** Factor kappa of the default `neighbor_radius` (omega = kappa * average spacing). */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(neighbor_radius_factor)
-/// Curvature above which a point is a ridge candidate (the thesis' `upper_bound`).
+/** Curvature above which a point is a ridge candidate (the thesis' `upper_bound`). */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(ridge_threshold)
-/// Curvature below which a point is a valley candidate (the thesis' `lower_bound`), negative.
+/** Curvature below which a point is a valley candidate (the thesis' `lower_bound`), negative. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(valley_threshold)
-/// Minimum linearity sigma_min of a candidate's neighbourhood (phase 2).
+/** Minimum linearity sigma_min of a candidate's neighbourhood (phase 2). */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(correlation_threshold)
-/// Size delta of the neighbourhood of phase 2.
+/** Size delta of the neighbourhood of phase 2. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(correlation_radius)
-/// Ratio c of the short to the long axes of the ellipsoid neighbourhood.
+/** Ratio c of the short to the long axes of the ellipsoid neighbourhood. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(ellipsoid_ratio)
-/// Model of `CorrelationNeighborhood` used by phase 2.
+/** Model of `CorrelationNeighborhood` used by phase 2. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(neighborhood_policy)
-/// Half-angle xi, in degrees, of the cone in which phase 4 looks for the end it joins.
+/** Half-angle xi, in degrees, of the cone in which phase 4 looks for the end it joins. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(gap_cone_angle)
-/// Longest gap that phase 4 bridges.
+/** Longest gap that phase 4 bridges. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(maximum_gap_length)
-/// Whether phase 4 joins curve ends to the inside of other curves (T-junctions).
+/** Whether phase 4 joins curve ends to the inside of other curves (T-junctions). */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(join_t_junctions)
-/// Curves shorter than this that end nowhere are dropped as noise.
+/** Curves shorter than this that end nowhere are dropped as noise. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(minimum_curve_length)
-/// Output: property map receiving the `Principal_curvatures` of each point.
+/** Output: property map receiving the `Principal_curvatures` of each point.
+    Its key is the item of the point range, not its index: on a
+    `std::vector<Point_3>`, pass a range of indices with `point_map` (the
+    example `feature_curves_point_maps.cpp`). */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(principal_curvatures_map)
-/// Output: property map receiving the `Feature_type` of each point after phase 1.
+/** Output: property map receiving the `Feature_type` of each point after phase 1.
+    Its key is the item of the point range, as for `principal_curvatures_map`. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(candidate_map)
-/// Output: property map receiving the `Feature_type` of each point after phase 2.
+/** Output: property map receiving the `Feature_type` of each point after phase 2.
+    Its key is the item of the point range, as for `principal_curvatures_map`. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(feature_point_map)
-/// `fit_parametric_curves()`: the largest distance, both ways, between a fitted
-/// segment and its piece of polyline, in average spacings.
+/** `fit_parametric_curves()`: the largest distance, both ways, between a fitted
+    segment and its piece of polyline, in average spacings. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(fitting_tolerance)
-/// `fit_parametric_curves()`: the turn, in degrees, above which a polyline is split at a corner.
+/** `fit_parametric_curves()`: the turn, in degrees, above which a polyline is split at a corner. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(corner_angle)
-/// `fit_parametric_curves()`: the most control points a fitted B-spline may get.
+/** `fit_parametric_curves()`: the most control points a fitted B-spline may get. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(maximum_control_points)
 /// @}
 
@@ -123,15 +128,28 @@ auto append(const Base& base, const CGAL::Named_function_parameters<T, Tag, Inne
 } // namespace internal
 /// \endcond
 
-/// \ingroup PkgFeatureCurvesNamedParameters
-/// Concatenates named-parameter packs, CGAL's and this package's, into one:
-/// `combine(CGAL::parameters::point_map(pm), ridge_threshold(2.0), join_t_junctions(false))`.
+/// \cond SKIP_IN_MANUAL
 template <typename NP>
 const NP& combine(const NP& np)
 {
   return np;
 }
+/// \endcond
 
+/*!
+  \ingroup PkgFeatureCurvesNamedParameters
+  Concatenates named-parameter packs, CGAL's and this package's, into one
+  pack, as CGAL 5.6's `CGAL::parameters::combine()` does:
+  `combine(CGAL::parameters::point_map(pm), ridge_threshold(2.0), join_t_junctions(false))`.
+  It is needed because two of the package's parameters cannot be chained with
+  `.`: CGAL 5.5's `Named_function_parameters` has a member for each of CGAL's
+  parameters only, so `ridge_threshold(2.0).point_map(pm)` compiles but
+  `ridge_threshold(2.0).join_t_junctions(false)` does not.
+
+  \param np1, np2, rest packs of named parameters, each one parameter or a
+  chain of them.
+  \returns one pack holding every parameter of the packs.
+*/
 template <typename NP1, typename NP2, typename... Rest>
 auto combine(const NP1& np1, const NP2& np2, const Rest&... rest)
 {
