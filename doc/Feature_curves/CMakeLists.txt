@@ -1,7 +1,8 @@
 # The reference manual, built by Doxygen (Debian's doxygen, installed by
 # scripts/setup.sh):
 #   cmake --build build --target Feature_curves_doc   ->  build/doc/Feature_curves/html/index.html
-# and the test feature_curves_doxygen, which builds it and fails on any warning.
+# and the test feature_curves_doxygen, which builds it and fails on any warning;
+# then feature_curves_manual_check (check_manual.py) checks what it shows.
 # The command lines that the manual shows come from make_images.sh, which
 # renders its pictures: the test feature_curves_manual_commands runs it (into
 # the build tree) so that they keep working.
@@ -37,5 +38,21 @@ add_custom_target(Feature_curves_doc COMMAND ${run_doxygen} VERBATIM
 
 if(FEATURE_CURVES_BUILD_TESTS)
   add_test(NAME feature_curves_doxygen COMMAND ${run_doxygen})
-  set_tests_properties(feature_curves_doxygen PROPERTIES TIMEOUT 300)
+  set_tests_properties(feature_curves_doxygen PROPERTIES TIMEOUT 300 FIXTURES_SETUP feature_curves_manual_xml)
+
+  # The manual shows what its text says: excerpts, signatures, the reference's
+  # declarations and named-parameter tables, the licence lines
+  # (check_manual.py), on the XML that feature_curves_doxygen writes.
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+  get_target_property(cgal_includes CGAL::CGAL INTERFACE_INCLUDE_DIRECTORIES)
+  find_file(FEATURE_CURVES_CGAL_PARAMETERS_INTERFACE CGAL/STL_Extension/internal/parameters_interface.h
+            HINTS ${cgal_includes} ${CGAL_INCLUDE_DIRS} PATHS /usr/include)
+  if(Python3_Interpreter_FOUND AND FEATURE_CURVES_CGAL_PARAMETERS_INTERFACE)
+    add_test(NAME feature_curves_manual_check
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_manual.py ${CMAKE_CURRENT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/xml ${FEATURE_CURVES_CGAL_PARAMETERS_INTERFACE})
+    set_tests_properties(feature_curves_manual_check PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED feature_curves_manual_xml)
+  else()
+    message(STATUS "Feature_curves: no python3 or no CGAL parameters_interface.h, test feature_curves_manual_check skipped")
+  endif()
 endif()

@@ -1,6 +1,7 @@
-# Builds the manual (cmake -P): DOXYGEN, DOC_DIR (this folder), OUTPUT_DIR,
-# VERSION.  Doxygen runs in DOC_DIR, where the Doxyfile's relative paths start;
-# the output folder, the version and the warning log are set on top of it.
+# Builds the manual, HTML and XML (cmake -P): DOXYGEN, DOC_DIR (this folder),
+# OUTPUT_DIR, VERSION.  Doxygen runs in DOC_DIR, where the Doxyfile's relative
+# paths start; the output folder, the version and the warning log are set on
+# top of it.
 # Fails, listing them, if Doxygen gives any warning.
 foreach(v DOXYGEN DOC_DIR OUTPUT_DIR)
   if(NOT ${v})
@@ -9,10 +10,13 @@ foreach(v DOXYGEN DOC_DIR OUTPUT_DIR)
 endforeach()
 set(log ${OUTPUT_DIR}/doxygen_warnings.txt)
 file(REMOVE ${log})
-file(REMOVE_RECURSE ${OUTPUT_DIR}/html)
+file(REMOVE_RECURSE ${OUTPUT_DIR}/html ${OUTPUT_DIR}/xml)
+# The XML output is what check_manual.py reads (the test feature_curves_manual_check).
 file(WRITE ${OUTPUT_DIR}/Doxyfile.build
      "@INCLUDE = ${DOC_DIR}/Doxyfile\n"
      "OUTPUT_DIRECTORY = ${OUTPUT_DIR}\n"
+     "GENERATE_XML = YES\n"
+     "XML_PROGRAMLISTING = NO\n"
      "WARN_LOGFILE = ${log}\n"
      "PROJECT_NUMBER = ${VERSION}\n")
 execute_process(COMMAND ${DOXYGEN} ${OUTPUT_DIR}/Doxyfile.build WORKING_DIRECTORY ${DOC_DIR}
