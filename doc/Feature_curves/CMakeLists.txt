@@ -4,8 +4,10 @@
 # and the test feature_curves_doxygen, which builds it and fails on any warning;
 # then feature_curves_manual_check (check_manual.py) checks what it shows.
 # The command lines that the manual shows come from make_images.sh, which
-# renders its pictures: the test feature_curves_manual_commands runs it (into
-# the build tree) so that they keep working.
+# renders its pictures and writes the numbers the pages quote (figures.md):
+# the test feature_curves_manual_commands runs it (into the build tree) so
+# that they keep working, and feature_curves_figures compares its output with
+# what is committed.
 set(models_for_images bunny00.off armadillo.off fandisk.off)
 set(have_models TRUE)
 foreach(model ${models_for_images})
@@ -14,13 +16,25 @@ foreach(model ${models_for_images})
   endif()
 endforeach()
 find_program(FEATURE_CURVES_BASH bash)
-if(FEATURE_CURVES_BUILD_TESTS AND FEATURE_CURVES_BUILD_EXAMPLES AND have_models AND FEATURE_CURVES_BASH)
+find_package(PNG QUIET)
+if(FEATURE_CURVES_BUILD_TESTS AND FEATURE_CURVES_BUILD_EXAMPLES AND have_models AND FEATURE_CURVES_BASH AND PNG_FOUND)
   add_test(NAME feature_curves_manual_commands
            COMMAND ${FEATURE_CURVES_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/make_images.sh
                    ${CMAKE_CURRENT_BINARY_DIR}/images ${CMAKE_BINARY_DIR} ${FEATURE_CURVES_MODELS_DIR})
-  set_tests_properties(feature_curves_manual_commands PROPERTIES TIMEOUT 300)
+  set_tests_properties(feature_curves_manual_commands PROPERTIES TIMEOUT 300 FIXTURES_SETUP feature_curves_fresh_figures)
+
+  # The pictures and the numbers that the pages quote (figures.md) must be
+  # those of that fresh run: compare_images tolerates the slack of another
+  # machine, figures.md only the measured seconds.
+  add_executable(compare_images compare_images.cpp)
+  target_link_libraries(compare_images PRIVATE PNG::PNG)
+  add_test(NAME feature_curves_figures
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DFRESH_DIR=${CMAKE_CURRENT_BINARY_DIR}/images
+                   -DCOMPARE=$<TARGET_FILE:compare_images> -P ${CMAKE_CURRENT_SOURCE_DIR}/check_figures.cmake)
+  set_tests_properties(feature_curves_figures PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED feature_curves_fresh_figures)
 elseif(FEATURE_CURVES_BUILD_TESTS)
-  message(STATUS "Feature_curves: the models or bash are missing, test feature_curves_manual_commands skipped")
+  message(STATUS "Feature_curves: the models, bash or libpng are missing, "
+                 "tests feature_curves_manual_commands and feature_curves_figures skipped")
 endif()
 
 find_package(Doxygen QUIET)
