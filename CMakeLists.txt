@@ -92,6 +92,28 @@ endif()
 if(FEATURE_CURVES_BUILD_TESTS)
   add_subdirectory(test/Feature_curves)
 endif()
+# The Python module feature_curves (python/, pybind11): on by default when
+# pybind11 and the headers of Debian's interpreter /usr/bin/python3 (where
+# numpy, pytest and Open3D are) are found; another with -DPython_EXECUTABLE=.
+if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter of the Python module")
+endif()
+set(PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE FILEPATH "The interpreter of the Python module (pybind11's name)")
+find_package(Python 3.7 QUIET COMPONENTS Interpreter Development.Module)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+# Not by default under sanitizers (scripts/sanitize.sh): an instrumented module
+# cannot be loaded into the uninstrumented interpreter.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+set(python_default ${pybind11_FOUND})
+if("${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}" MATCHES "-fsanitize")
+  set(python_default OFF)
+endif()
+option(FEATURE_CURVES_BUILD_PYTHON "Build the Python module feature_curves (pybind11)" ${python_default})
+if(FEATURE_CURVES_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 # The reference manual (Doxygen), and the test that fails on any warning.
 add_subdirectory(doc/Feature_curves)
 # The accuracy evaluation serves both the benchmarks and a quick regression

@@ -1,0 +1,34 @@
+"""feature_curves: the ridges, valleys and junctions of 3D point clouds.
+
+The Python binding of CGAL::Feature_curves (a header-only C++17 library):
+numpy arrays in and out, the named parameters of the C++ functions as
+keywords of the same names, the C++ messages in ValueError and TypeError.
+
+    >>> import feature_curves as fc
+    >>> points, normals = fc.read_points("fandisk.off")
+    >>> network = fc.detect(points, normals)
+    >>> network.polylines[0]          # (n, 3) float64
+    >>> network.write("fandisk.ply")  # ridges red, valleys blue
+
+detect() runs the four phases; each phase is also a function of its own
+(compute_principal_curvatures, select_feature_candidates,
+filter_feature_candidates, grow_feature_curves, chain_feature_curves), and
+fit_parametric() fits lines, arcs and B-splines to the curves.  The C++ runs
+with the GIL released; a callback gets the progress on the calling thread,
+and Ctrl-C stops the run (KeyboardInterrupt).
+"""
+
+from . import _core
+from ._api import (chain_feature_curves, compute_principal_curvatures, detect, filter_feature_candidates,
+                   fit_parametric, from_open3d, grow_feature_curves, keywords, read_points, read_polylines,
+                   select_feature_candidates)
+from ._core import GrowingSphereNeighborhood, InputError, OrientedEllipsoidNeighborhood, OutputError
+from ._results import FeatureType, Network, ParametricNetwork, ParametricType, PointResults, PrincipalCurvatures
+
+__version__ = _core.__version__
+
+__all__ = ["detect", "compute_principal_curvatures", "select_feature_candidates", "filter_feature_candidates",
+           "grow_feature_curves", "chain_feature_curves", "fit_parametric", "read_points", "read_polylines",
+           "from_open3d", "keywords", "Network", "ParametricNetwork", "PrincipalCurvatures", "PointResults",
+           "FeatureType", "ParametricType", "OrientedEllipsoidNeighborhood", "GrowingSphereNeighborhood",
+           "InputError", "OutputError"]

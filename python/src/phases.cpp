@@ -1,0 +1,257 @@
+// Each phase as a function of its own, as in C++, and fit_parametric().
+// The wrappers stay thin: read the arrays, call the public function, return
+// arrays.  The points of a phase function are converted to float64 when they
+// are not already (detect() alone reads float32 in place).
+#include "arrays.h"
+#include "parameters.h"
+#include "phases.h"
+#include "progress.h"
+
+#include <CGAL/Feature_curves/Growing_sphere_neighborhood.h>
+#include <CGAL/Feature_curves/Oriented_ellipsoid_neighborhood.h>
+#include <CGAL/Feature_curves/chain_feature_curves.h>
+#include <CGAL/Feature_curves/compute_principal_curvatures.h>
+#include <CGAL/Feature_curves/filter_feature_candidates.h>
+#include <CGAL/Feature_curves/fit_parametric_curves.h>
+#include <CGAL/Feature_curves/grow_feature_curves.h>
+#include <CGAL/Feature_curves/select_feature_candidates.h>
+
+#include <pybind11/stl.h>
+
+#include <cstring>
+
+namespace feature_curves_python {
+
+namespace {
+
+typedef py::array_t<double, py::array::c_style> Rows;
+
+// The per-point curvatures, from their arrays (a PrincipalCurvatures).
+std::vector<Curvatures> curvatures_from_python(const py::object& c, std::size_t expected)
+{
+  const Rows k = double_rows(c.attr("curvatures"), "curvatures", 2);
+  const Rows d_max = double_rows(c.attr("d_max"), "d_max");
+  const Rows d_min = double_rows(c.attr("d_min"), "d_min");
+  const Rows normals = double_rows(c.attr("normals"), "normals");
+  const auto valid = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(c.attr("valid"));
+  const std::size_t n = std::size_t(k.shape(0));
+  if (!valid || valid.ndim() != 1 || std::size_t(valid.shape(0)) != n || std::size_t(d_max.shape(0)) != n ||
+      std::size_t(d_min.shape(0)) != n || std::size_t(normals.shape(0)) != n)
+    throw py::value_error("the arrays of the curvatures must have one row per point each");
+  if (expected != std::size_t(-1) && n != expected)
+    throw py::value_error("the curvatures have " + std::to_string(n) + " rows for " + std::to_string(expected) +
+                          " points");
+  std::vector<Curvatures> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Curvatures& x = out[i];
+    x.k_max = k.data()[2 * i];
+    x.k_min = k.data()[2 * i + 1];
+    const double *a = d_max.data() + 3 * i, *b = d_min.data() + 3 * i, *m = normals.data() + 3 * i;
+    x.d_max = Vector_3(a[0], a[1], a[2]);
+    x.d_min = Vector_3(b[0], b[1], b[2]);
+    x.normal = Vector_3(m[0], m[1], m[2]);
+    x.valid = valid.data()[i];
+  }
+  return out;
+}
+
+py::dict curvatures_to_python(const std::vector<Curvatures>& curvatures)
+{
+  Point_outputs arrays(curvatures.size(), true);
+  for (std::size_t i = 0; i < curvatures.size(); ++i) put(arrays.curvature_map, i, curvatures[i]);
+  return arrays.curvature_arrays();
+}
+
+std::vector<fc::Feature_type> labels_from_python(const py::object& labels, const char* name, std::size_t expected)
+{
+  const auto a = py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>::ensure(labels);
+  if (!a || a.ndim() != 1 || std::size_t(a.shape(0)) != expected)
+    throw py::value_error(std::string(name) + " must be a one-dimensional array of one label per point (" +
+                          std::to_string(expected) + ")");
+  std::vector<fc::Feature_type> out(expected);
+  for (std::size_t i = 0; i < expected; ++i) {
+    if (a.data()[i] > std::uint8_t(fc::Feature_type::VALLEY))
+      throw py::value_error(std::string(name) + " must hold FeatureType values (0, 1, 2)");
+    out[i] = fc::Feature_type(a.data()[i]);
+  }
+  return out;
+}
+
+py::array_t<std::uint8_t> labels_to_python(const std::vector<fc::Feature_type>& labels)
+{
+  py::array_t<std::uint8_t> a(py::ssize_t(labels.size()));
+  std::memcpy(a.mutable_data(), labels.data(), labels.size());
+  return a;
+}
+
+// The points of a phase function: float64 rows, read in place by the library.
+struct Phase_points
+{
+  Rows rows_array;
+  std::size_t n;
+  explicit Phase_points(const py::object& points)
+    : rows_array(double_rows(points, "points")), n(std::size_t(rows_array.shape(0)))
+  {}
+  Index_range range() const { return rows(n); }
+  Point_rows<double> map() const { return {rows_array.data()}; }
+};
+
+py::dict compute_principal_curvatures(const py::object& points, const py::object& normals_,
+                                      const py::object& callback, const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, CURVATURES, "compute_principal_curvatures");
+  const Phase_points in(points);
+  std::optional<Rows> normals;
+  if (!normals_.is_none()) {
+    normals = double_rows(normals_, "normals");
+    check_same_rows(in.rows_array, *normals, "normals");
+  }
+  Progress_relay relay(callback);
+  const std::vector<Curvatures> result = relay.run([&](const std::function<bool(double)>& cb) {
+    const auto np = fcp::combine(make_named_parameters(p, cb), CGAL::parameters::point_map(in.map()));
+    if (normals)
+      return fc::compute_principal_curvatures(
+        in.range(), fcp::combine(np, CGAL::parameters::normal_map(Vector_rows{normals->data()})));
+    return fc::compute_principal_curvatures(in.range(), np);
+  });
+  py::dict d = curvatures_to_python(result);
+  d["interrupted"] = relay.stopped() && result.empty();
+  return d;
+}
+
+py::array_t<std::uint8_t> select_feature_candidates(const py::object& curvatures, double ridge, double valley)
+{
+  const std::vector<Curvatures> c = curvatures_from_python(curvatures, std::size_t(-1));
+  std::vector<fc::Feature_type> labels;
+  {
+    py::gil_scoped_release release;
+    labels = fc::select_feature_candidates<CGAL::Parallel_if_available_tag>(c, ridge, valley);
+  }
+  return labels_to_python(labels);
+}
+
+template <class Policy>
+py::dict filter_with(const Phase_points& in, const std::vector<Curvatures>& c,
+                     const std::vector<fc::Feature_type>& candidates, const Policy& policy, const Parameters& p,
+                     const py::object& callback)
+{
+  Progress_relay relay(callback);
+  const std::vector<fc::Feature_type> features = relay.run([&](const std::function<bool(double)>& cb) {
+    return fc::filter_feature_candidates(
+      in.range(), c, candidates,
+      fcp::combine(make_named_parameters(p, cb), CGAL::parameters::point_map(in.map()),
+                   fcp::neighborhood_policy(policy)));
+  });
+  py::dict d;
+  d["features"] = labels_to_python(features);
+  d["interrupted"] = relay.stopped() && features.empty();
+  return d;
+}
+
+py::dict filter_feature_candidates(const py::object& points, const py::object& curvatures,
+                                   const py::object& candidates, const py::object& policy,
+                                   const py::object& callback, const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, FILTER, "filter_feature_candidates");
+  const Phase_points in(points);
+  const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.n);
+  const std::vector<fc::Feature_type> labels = labels_from_python(candidates, "candidates", in.n);
+  const Policy_choice choice = read_policy(policy);
+  if (choice.sphere) return filter_with(in, c, labels, *choice.sphere, p, callback);
+  return filter_with(in, c, labels, fc::Oriented_ellipsoid_neighborhood(), p, callback);
+}
+
+py::dict grow_feature_curves(const py::object& points, const py::object& curvatures, const py::object& features,
+                             const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, GROW, "grow_feature_curves");
+  const Phase_points in(points);
+  const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.n);
+  const std::vector<fc::Feature_type> labels = labels_from_python(features, "features", in.n);
+  Network network;
+  {
+    py::gil_scoped_release release;
+    network = fc::grow_feature_curves(
+      in.range(), c, labels, fcp::combine(make_named_parameters(p, {}), CGAL::parameters::point_map(in.map())));
+  }
+  return network_to_dict(network);
+}
+
+py::dict chain_feature_curves(const py::object& polylines, const py::object& types, const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, CHAIN, "chain_feature_curves");
+  Network network = network_from_python(polylines, types, py::none());
+  {
+    py::gil_scoped_release release;
+    fc::chain_feature_curves(network, make_named_parameters(p, {}));
+  }
+  return network_to_dict(network);
+}
+
+Parametric_network fit_parametric(const py::object& polylines, const py::object& types, double average_spacing,
+                                  const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, FIT, "fit_parametric");
+  const Network network = network_from_python(polylines, types, py::none());
+  py::gil_scoped_release release;
+  return fc::fit_parametric_curves(network, average_spacing, make_named_parameters(p, {}));
+}
+
+} // namespace
+
+Policy_choice read_policy(const py::object& policy)
+{
+  Policy_choice choice;
+  if (py::isinstance<py::str>(policy)) {
+    const std::string name = py::str(policy);
+    if (name == "sphere") choice.sphere = fc::Growing_sphere_neighborhood();
+    else if (name != "ellipsoid")
+      throw py::value_error("policy must be 'ellipsoid' or 'sphere' (or a neighbourhood object), not '" + name + "'");
+    choice.name = name;
+  } else if (py::isinstance<fc::Growing_sphere_neighborhood>(policy)) {
+    choice.sphere = policy.cast<fc::Growing_sphere_neighborhood>();
+    choice.name = "sphere";
+  } else if (py::isinstance<fc::Oriented_ellipsoid_neighborhood>(policy)) {
+    choice.name = "ellipsoid";
+  } else {
+    throw py::type_error("policy must be 'ellipsoid', 'sphere', OrientedEllipsoidNeighborhood or "
+                         "GrowingSphereNeighborhood, not " +
+                         std::string(py::str(py::type::handle_of(policy).attr("__name__"))));
+  }
+  return choice;
+}
+
+void bind_phases(py::module_& m)
+{
+  py::class_<fc::Oriented_ellipsoid_neighborhood>(m, "OrientedEllipsoidNeighborhood",
+                                                  "The thesis' neighbourhood of the linearity test: a prolate "
+                                                  "spheroid along the candidate's feature direction (policy "
+                                                  "'ellipsoid').")
+    .def(py::init<>())
+    .def("__repr__", [](const fc::Oriented_ellipsoid_neighborhood&) { return "OrientedEllipsoidNeighborhood()"; });
+  py::class_<fc::Growing_sphere_neighborhood>(m, "GrowingSphereNeighborhood",
+                                              "The sphere of Pang & Pang (policy 'sphere'): its radius grows from "
+                                              "initial_fraction * delta to delta in number_of_steps steps.")
+    .def(py::init<double, unsigned>(), py::arg("initial_fraction") = 0.5, py::arg("number_of_steps") = 6)
+    .def_property_readonly("initial_fraction", &fc::Growing_sphere_neighborhood::initial_fraction)
+    .def_property_readonly("number_of_steps", &fc::Growing_sphere_neighborhood::number_of_steps)
+    .def("__repr__", [](const fc::Growing_sphere_neighborhood& s) {
+      return "GrowingSphereNeighborhood(initial_fraction=" + std::string(py::repr(py::float_(s.initial_fraction()))) +
+             ", number_of_steps=" + std::to_string(s.number_of_steps()) + ")";
+    });
+
+  m.def("compute_principal_curvatures", &compute_principal_curvatures, py::arg("points"), py::arg("normals"),
+        py::arg("callback"), py::arg("parameters"));
+  m.def("select_feature_candidates", &select_feature_candidates, py::arg("curvatures"), py::arg("ridge_threshold"),
+        py::arg("valley_threshold"));
+  m.def("filter_feature_candidates", &filter_feature_candidates, py::arg("points"), py::arg("curvatures"),
+        py::arg("candidates"), py::arg("policy"), py::arg("callback"), py::arg("parameters"));
+  m.def("grow_feature_curves", &grow_feature_curves, py::arg("points"), py::arg("curvatures"), py::arg("features"),
+        py::arg("parameters"));
+  m.def("chain_feature_curves", &chain_feature_curves, py::arg("polylines"), py::arg("types"),
+        py::arg("parameters"));
+  m.def("fit_parametric", &fit_parametric, py::arg("polylines"), py::arg("types"), py::arg("average_spacing"),
+        py::arg("parameters"));
+}
+
+} // namespace feature_curves_python
