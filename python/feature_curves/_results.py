@@ -29,8 +29,14 @@ class ParametricType(enum.IntEnum):
 _TYPE_NAMES = {FeatureType.NONE: "none", FeatureType.RIDGE: "ridge", FeatureType.VALLEY: "valley"}
 
 
-def _rows(values, columns=3):
-    return np.asarray(values, dtype=np.float64).reshape(-1, columns)
+def _rows(values, columns=3, name="an array"):
+    """`values` as an (n, columns) float64 array; ValueError for another shape."""
+    a = np.asarray(values, dtype=np.float64)
+    if a.size == 0:
+        return a.reshape(0, columns)
+    if a.ndim != 2 or a.shape[1] != columns:
+        raise ValueError(f"{name} must be an (n, {columns}) array, not of shape {a.shape}")
+    return a
 
 
 class PrincipalCurvatures:
@@ -130,11 +136,11 @@ class Network:
     """
 
     def __init__(self, polylines, types, junctions=None, statistics=None, point_results=None):
-        self.polylines = [_rows(p) for p in polylines]
+        self.polylines = [_rows(p, name=f"polyline {i}") for i, p in enumerate(polylines)]
         self.types = np.asarray(types, dtype=np.uint8).reshape(-1)
         if len(self.types) != len(self.polylines):
             raise ValueError(f"{len(self.types)} types for {len(self.polylines)} polylines")
-        self.junctions = _rows([] if junctions is None else junctions)
+        self.junctions = _rows([] if junctions is None else junctions, name="junctions")
         self.statistics = dict(statistics or {})
         self.point_results = point_results
         self.ends = self._ends()

@@ -164,6 +164,10 @@ def test_chain_needs_a_radius():
         fc.chain_feature_curves(bad, neighbor_radius=1.0)
     with pytest.raises(ValueError, match="1 types for 2 polylines"):
         fc.Network([np.zeros((2, 3)), np.zeros((2, 3))], [1])
+    with pytest.raises(ValueError, match=r"polyline 1 must be an \(n, 3\) array, not of shape \(6, 2\)"):
+        fc.Network([np.zeros((2, 3)), np.zeros((6, 2))], [1, 1])
+    with pytest.raises(ValueError, match=r"junctions must be an \(n, 3\) array, not of shape \(3,\)"):
+        fc.Network([np.zeros((2, 3))], [1], junctions=[1.0, 2.0, 3.0])
 
 
 def test_fit_errors():
