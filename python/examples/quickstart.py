@@ -30,8 +30,9 @@ for j in range(len(network.junctions)):
     curves = network.curves_at(j)  # [(curve, 0 or -1), ...]
     assert all(network.polylines[c][end].tolist() == network.junctions[j].tolist() for c, end in curves)
 s = network.statistics
-print(f"{s['input_points']} points, spacing {s['average_spacing']:.4g}, {s['candidates']} candidates, "
-      f"{s['feature_points']} feature points, omega {s['parameters']['neighbor_radius']:.4g}")
+used = s["parameters"]  # a DetectionParameters: the scale measured, every parameter as used
+print(f"{s['input_points']} points, spacing {used.average_spacing:.4g}, {s['candidates']} candidates, "
+      f"{s['feature_points']} feature points, omega {used.neighbor_radius:.4g}")
 print("seconds per phase:", s["phase_seconds"])
 ## [Graph]
 
@@ -39,15 +40,15 @@ print("seconds per phase:", s["phase_seconds"])
 # Every named parameter of detect_feature_curves() is a keyword of the same name;
 # None (the default of those that follow the data) means the library's default.
 strict = fc.detect(points, correlation_threshold=0.85, minimum_curve_length=0.2, policy="sphere")
-assert strict.statistics["parameters"]["correlation_threshold"] == 0.85
+assert strict.statistics["parameters"].correlation_threshold == 0.85
 try:
     fc.detect(points, ridge_threshold=-1.0)
 except ValueError as error:
-    print(error)  # Feature_curves: ridge_threshold must be positive (+infinity: no ridges)
+    print(error)  # Feature_curves: ridge_threshold must be positive (+infinity: no ridges), got -1
 ## [Keywords]
 
 ## [PerPoint]
-detailed = fc.detect(points, per_point=True)
+detailed = fc.detect(points, normals, per_point=True)
 r = detailed.point_results
 k_max, k_min = r.curvatures.T  # (N,) each; r.d_max, r.d_min, r.normals: (N, 3)
 ridge_candidates = np.count_nonzero(r.candidates == fc.FeatureType.RIDGE)
@@ -61,21 +62,23 @@ def progress(advancement):
     return True  # False stops the run (Ctrl-C too, with KeyboardInterrupt)
 
 
-network = fc.detect(points, callback=progress)
+network = fc.detect(points, normals, callback=progress)
 print(file=sys.stderr)
 stopped = fc.detect(points, callback=lambda advancement: advancement < 0.5)
 assert stopped.interrupted and len(stopped) == 0
 ## [Callback]
 
 ## [Phases]
-used = network.statistics["parameters"]  # the scale and thresholds that detect() chose
-omega = used["neighbor_radius"]
-curvatures = fc.compute_principal_curvatures(points)  # .curvatures (N, 2), .d_max, .d_min, .normals
-candidates = fc.select_feature_candidates(curvatures, used["ridge_threshold"], used["valley_threshold"])
-features = fc.filter_feature_candidates(points, curvatures, candidates, neighbor_radius=omega)
-grown = fc.grow_feature_curves(points, curvatures, features, neighbor_radius=omega)
-chained = fc.chain_feature_curves(grown, neighbor_radius=omega)
-print(grown, "->", chained)
+# The parameters of this cloud as numbers, then each phase with them: the
+# same curves as detect(points, normals), bit for bit.
+p = fc.resolve_detection_parameters(points, normals)  # any keyword of detect()
+curvatures = fc.compute_principal_curvatures(points, p, normals=normals)  # .curvatures (N, 2), .d_max, ...
+candidates = fc.select_feature_candidates(curvatures, p)
+features = fc.filter_feature_candidates(points, curvatures, candidates, p)
+grown = fc.grow_feature_curves(points, curvatures, features, p)
+chained = fc.chain_feature_curves(points, candidates, grown, p)
+assert all(a.tobytes() == b.tobytes() for a, b in zip(chained.polylines, network.polylines))
+print(p.number_of_neighbors, p.neighbor_radius, grown, "->", chained)
 ## [Phases]
 
 ## [Fit]

@@ -1,10 +1,12 @@
-"""The functions: detect(), each phase, fit_parametric(), the readers and Open3D.
+"""The functions: detect(), resolve_detection_parameters() and each phase,
+chain_polylines(), fit_parametric(), the readers and Open3D.
 
 The keywords of each function come from the C++ table (_core.parameter_table()):
 its signature (what help() and inspect show) and its docstring are made here
 from that table, and the stubs (__init__.pyi) by tools/make_stub.py.
 """
 
+import dataclasses
 import errno
 import inspect
 import os
@@ -13,11 +15,11 @@ import textwrap
 import numpy as np
 
 from . import _core
-from ._results import Network, ParametricNetwork, PointResults, PrincipalCurvatures  # noqa: F401
+from ._results import DetectionParameters, Network, ParametricNetwork, PointResults, PrincipalCurvatures  # noqa: F401
 
-__all__ = ["detect", "compute_principal_curvatures", "select_feature_candidates", "filter_feature_candidates",
-           "grow_feature_curves", "chain_feature_curves", "fit_parametric", "read_points", "read_polylines",
-           "from_open3d", "keywords"]
+__all__ = ["detect", "resolve_detection_parameters", "compute_principal_curvatures", "select_feature_candidates",
+           "filter_feature_candidates", "grow_feature_curves", "chain_feature_curves", "chain_polylines",
+           "fit_parametric", "read_points", "read_polylines", "from_open3d", "keywords"]
 
 _TYPES = {"float": float, "int": int, "bool": bool}
 
@@ -94,7 +96,54 @@ def detect(points, normals=None, *, policy="ellipsoid", callback=None, per_point
     return Network._from_core(_core.detect(points, normals, policy, callback, per_point, parameters))
 
 
-def compute_principal_curvatures(points, normals=None, *, callback=None, **parameters):
+def resolve_detection_parameters(points, normals=None, **parameters):
+    """Measures the scale of a cloud (its average spacing and its noise, on
+    its distinct points) and resolves from it every parameter of the
+    detection: the value given, checked, or its default
+    (CGAL::Feature_curves::resolve_detection_parameters()).  Each phase
+    function takes the result, so that
+
+        p = resolve_detection_parameters(points, normals, **keywords)
+        curvatures = compute_principal_curvatures(points, p, normals=normals)
+        candidates = select_feature_candidates(curvatures, p)
+        features = filter_feature_candidates(points, curvatures, candidates, p)
+        grown = grow_feature_curves(points, curvatures, features, p)
+        network = chain_feature_curves(points, candidates, grown, p)
+
+    gives exactly the curves of ``detect(points, normals, **keywords)``, bit
+    for bit.
+
+    Parameters
+    ----------
+    points : (N, 3) array
+    normals : (N, 3) array or None
+        As for detect(): they keep the fits that measure the noise on their
+        side of a thin wall.
+    {keywords}
+
+    Returns
+    -------
+    DetectionParameters
+        The same values as ``detect(...).statistics['parameters']``.
+
+    Raises
+    ------
+    ValueError
+        Bad input, or a keyword out of range, with the library's message
+        (which repeats the value).
+    """
+    return DetectionParameters(**_core.resolve_detection_parameters(points, normals, parameters))
+
+
+def _fields(parameters):
+    """The fields of `parameters` for the C++ core; TypeError unless a DetectionParameters."""
+    if not isinstance(parameters, DetectionParameters):
+        raise TypeError("parameters must be a DetectionParameters (of resolve_detection_parameters()), not "
+                        f"{type(parameters).__name__}")
+    return dataclasses.asdict(parameters)
+
+
+def compute_principal_curvatures(points, parameters=None, *, normals=None, callback=None):
     """Phase 1: the principal curvatures and directions of every point, by
     fitting a jet to its k nearest neighbours, with the normals oriented
     consistently (CGAL::Feature_curves::compute_principal_curvatures()).
@@ -102,11 +151,13 @@ def compute_principal_curvatures(points, normals=None, *, callback=None, **param
     Parameters
     ----------
     points : (N, 3) array
+    parameters : DetectionParameters or None
+        Of resolve_detection_parameters() on `points` (k and the degrees are
+        read); None: ``resolve_detection_parameters(points, normals)``.
     normals : (N, 3) array or None
-        As for detect().
+        As for detect(); pass the same as to resolve_detection_parameters().
     callback : callable or None
         As for detect(); False stops the run and the arrays are then empty.
-    {keywords}
 
     Returns
     -------
@@ -114,26 +165,32 @@ def compute_principal_curvatures(points, normals=None, *, callback=None, **param
         One row per input point; exact duplicates get the values of their
         first occurrence.
     """
-    d = _core.compute_principal_curvatures(points, normals, callback, parameters)
+    if parameters is None:
+        parameters = resolve_detection_parameters(points, normals)
+    d = _core.compute_principal_curvatures(points, _fields(parameters), normals, callback)
     return PrincipalCurvatures(**d)
 
 
-def select_feature_candidates(curvatures, ridge_threshold, valley_threshold):
+def select_feature_candidates(curvatures, parameters):
     """End of phase 1: FeatureType.RIDGE where the dominant curvature
-    exceeds `ridge_threshold` (> 0, inf for no ridges), VALLEY where it is
-    below `valley_threshold` (< 0, -inf for no valleys), NONE elsewhere and
-    where the fit failed (CGAL::Feature_curves::select_feature_candidates()).
+    exceeds ``parameters.ridge_threshold`` (> 0, inf for no ridges), VALLEY
+    where it is below ``parameters.valley_threshold`` (< 0, -inf for no
+    valleys), NONE elsewhere and where the fit failed
+    (CGAL::Feature_curves::select_feature_candidates()).  Other thresholds:
+    ``dataclasses.replace(parameters, ridge_threshold=...)``.
 
     Returns
     -------
     (N,) uint8 array of FeatureType values.
     """
-    return _core.select_feature_candidates(curvatures, float(ridge_threshold), float(valley_threshold))
+    return _core.select_feature_candidates(curvatures, _fields(parameters))
 
 
-def filter_feature_candidates(points, curvatures, candidates, *, policy="ellipsoid", callback=None, **parameters):
+def filter_feature_candidates(points, curvatures, candidates, parameters, *, policy="ellipsoid", callback=None):
     """Phase 2: keeps the candidates whose neighbourhood among the candidates
-    of their type is linear (CGAL::Feature_curves::filter_feature_candidates()).
+    of their type is linear: linearity at least
+    ``parameters.correlation_threshold`` in a neighbourhood of size
+    ``parameters.correlation_radius`` (CGAL::Feature_curves::filter_feature_candidates()).
 
     Parameters
     ----------
@@ -142,21 +199,24 @@ def filter_feature_candidates(points, curvatures, candidates, *, policy="ellipso
         Of compute_principal_curvatures() on `points`.
     candidates : (N,) uint8 array
         Of select_feature_candidates().
+    parameters : DetectionParameters
+        Of resolve_detection_parameters() on `points`.
     policy, callback
         As for detect(); a callback returning False stops the run and the
         result is then empty.
-    {keywords}
 
     Returns
     -------
     (N,) uint8 array of FeatureType values: the type of each point that passes.
     """
-    return _core.filter_feature_candidates(points, curvatures, candidates, policy, callback, parameters)["features"]
+    return _core.filter_feature_candidates(points, curvatures, candidates, _fields(parameters), policy,
+                                           callback)["features"]
 
 
-def grow_feature_curves(points, curvatures, features, **parameters):
+def grow_feature_curves(points, curvatures, features, parameters):
     """Phase 3: polylines grown through the feature points, ridges and
-    valleys apart (CGAL::Feature_curves::grow_feature_curves()).
+    valleys apart, at the scale ``parameters.neighbor_radius``
+    (CGAL::Feature_curves::grow_feature_curves()).
 
     Parameters
     ----------
@@ -164,21 +224,53 @@ def grow_feature_curves(points, curvatures, features, **parameters):
     curvatures : PrincipalCurvatures
     features : (N,) uint8 array
         Of filter_feature_candidates().
-    {keywords}
+    parameters : DetectionParameters
+        Of resolve_detection_parameters() on `points`.
 
     Returns
     -------
     Network
-        The polylines, not yet chained (no junctions).
+        The polylines, not yet chained (no junctions); its statistics hold
+        'grown_polylines' and 'parameters'.
     """
-    return Network._from_core(_core.grow_feature_curves(points, curvatures, features, parameters))
+    return Network._from_core(_core.grow_feature_curves(points, curvatures, features, _fields(parameters)))
 
 
-def chain_feature_curves(network, **parameters):
+def chain_feature_curves(points, candidates, network, parameters):
     """Phase 4: joins the polylines of grow_feature_curves() into a curve
-    graph: gaps bridged, corners and T-junctions joined
+    graph, as detect() does: gaps bridged, corners and T-junctions joined,
+    short isolated curves dropped, and junctions that the rays of nearly
+    parallel ends put in the air moved onto the nearest candidate
     (CGAL::Feature_curves::chain_feature_curves()).  `network` is left as it
     is; the chained curves are returned.
+
+    Parameters
+    ----------
+    points : (N, 3) array
+    candidates : (N,) uint8 array
+        Of select_feature_candidates() on `points`: they hold the surface.
+    network : Network
+        Of grow_feature_curves().
+    parameters : DetectionParameters
+        Of resolve_detection_parameters() on `points`.
+
+    Returns
+    -------
+    Network
+        Its statistics hold the counts of phase 4 ('gaps_bridged',
+        't_junctions', 'short_curves_removed') and 'parameters'.
+    """
+    return Network._from_core(_core.chain_feature_curves(points, candidates, network.polylines, network.types,
+                                                         _fields(parameters)))
+
+
+def chain_polylines(network, **parameters):
+    """Phase 4 on polylines alone, without the cloud: as
+    chain_feature_curves() but for its last step (junctions moved onto the
+    surface), with the lengths given as keywords
+    (CGAL::Feature_curves::chain_feature_curves(network, np)), for curves
+    that did not come from this package.  `network` is left as it is; the
+    chained curves are returned.
 
     Parameters
     ----------
@@ -190,8 +282,9 @@ def chain_feature_curves(network, **parameters):
     Returns
     -------
     Network
+        Its statistics hold the counts of phase 4.
     """
-    return Network._from_core(_core.chain_feature_curves(network.polylines, network.types, parameters))
+    return Network._from_core(_core.chain_polylines(network.polylines, network.types, parameters))
 
 
 def fit_parametric(network, *, average_spacing=None, **parameters):
@@ -203,7 +296,7 @@ def fit_parametric(network, *, average_spacing=None, **parameters):
     network : Network
     average_spacing : float or None
         The unit of the tolerance; None: that of the detection
-        (``network.statistics['average_spacing']``).
+        (``network.statistics['parameters'].average_spacing``).
     {keywords}
 
     Returns
@@ -211,7 +304,8 @@ def fit_parametric(network, *, average_spacing=None, **parameters):
     ParametricNetwork
     """
     if average_spacing is None:
-        average_spacing = network.statistics.get("average_spacing", 0.0)
+        used = network.statistics.get("parameters")
+        average_spacing = used.average_spacing if used is not None else 0.0
         if not average_spacing:
             raise ValueError("fit_parametric: the network has no average spacing of its detection; "
                              "pass average_spacing=")
@@ -219,8 +313,7 @@ def fit_parametric(network, *, average_spacing=None, **parameters):
     return ParametricNetwork(core)
 
 
-for _function in (detect, compute_principal_curvatures, filter_feature_candidates, grow_feature_curves,
-                  chain_feature_curves, fit_parametric):
+for _function in (detect, resolve_detection_parameters, chain_polylines, fit_parametric):
     _document(_function)
 
 

@@ -1,13 +1,17 @@
-"""The result classes: Network, PrincipalCurvatures, PointResults, ParametricNetwork."""
+"""The result classes: DetectionParameters, Network, PrincipalCurvatures,
+PointResults, ParametricNetwork."""
 
+import dataclasses
 import enum
 import os
+import textwrap
 
 import numpy as np
 
 from . import _core
 
-__all__ = ["FeatureType", "ParametricType", "PrincipalCurvatures", "PointResults", "Network", "ParametricNetwork"]
+__all__ = ["FeatureType", "ParametricType", "DetectionParameters", "PrincipalCurvatures", "PointResults", "Network",
+           "ParametricNetwork"]
 
 
 class FeatureType(enum.IntEnum):
@@ -27,6 +31,43 @@ class ParametricType(enum.IntEnum):
 
 
 _TYPE_NAMES = {FeatureType.NONE: "none", FeatureType.RIDGE: "ridge", FeatureType.VALLEY: "valley"}
+
+_FIELD_TYPES = {"float": float, "int": int, "bool": bool}
+
+
+def _detection_parameters_class():
+    """The dataclass of the C++ struct Detection_parameters, from the fields
+    the module reports (_core.detection_parameter_fields()): the same names,
+    in the same order, with the defaults of a default-constructed struct (a
+    value that no phase accepts)."""
+    rows = _core.detection_parameter_fields()
+    fields = [(name, _FIELD_TYPES[kind], dataclasses.field(default=default))
+              for name, kind, default, _ in rows]
+    cls = dataclasses.make_dataclass("DetectionParameters", fields, namespace={"__module__": __name__})
+    lines = ["The parameters of a detection as numbers (CGAL::Feature_curves::Detection_parameters):",
+             "the scale measured on the cloud and every default resolved from it, or the",
+             "value given.  resolve_detection_parameters() computes them, each phase",
+             "function takes them, and detect() reports those of its run in",
+             "``statistics['parameters']``.  The phases use the values as they are:",
+             "``dataclasses.replace(p, ridge_threshold=...)`` changes one, but derives",
+             "nothing from it (resolve_detection_parameters() with the keyword does).",
+             "", "Attributes", "----------"]
+    for name, kind, _, meaning in rows:
+        lines.append(f"{name} : {kind}")
+        lines.extend(textwrap.wrap(meaning, 76, initial_indent="    ", subsequent_indent="    "))
+    cls.__doc__ = "\n".join(lines)
+    return cls
+
+
+DetectionParameters = _detection_parameters_class()
+
+
+def _statistics(d):
+    """The statistics of the core as a dict, 'parameters' as a DetectionParameters."""
+    statistics = dict(d or {})
+    if isinstance(statistics.get("parameters"), dict):
+        statistics["parameters"] = DetectionParameters(**statistics["parameters"])
+    return statistics
 
 
 def _rows(values, columns=3, name="an array"):
@@ -128,10 +169,11 @@ class Network:
     junctions : (j, 3) float64, the points where three or more curve ends meet.
     ends : (m, 2) int64, the junction at the first and at the last vertex of
         each curve (an index into junctions), -1 where that end is at none.
-    statistics : dict, of detect(): the counts of each phase, the average
-        spacing, the noise, 'phase_seconds' ({'curvatures', 'linearity',
-        'growing', 'chaining'}), 'interrupted', and 'parameters', every
-        parameter as the run used it.
+    statistics : dict, of detect(): the counts of each phase,
+        'phase_seconds' ({'curvatures', 'linearity', 'growing', 'chaining'}),
+        'interrupted', and 'parameters', the DetectionParameters of the run
+        (the scale measured and every parameter as used; absent when
+        interrupted); of a phase function: its counts and 'parameters'.
     point_results : PointResults or None, of detect(per_point=True).
     """
 
@@ -148,7 +190,7 @@ class Network:
     @classmethod
     def _from_core(cls, d):
         points = d.get("point_results")
-        return cls(d["polylines"], d["types"], d["junctions"], d.get("statistics"),
+        return cls(d["polylines"], d["types"], d["junctions"], _statistics(d.get("statistics")),
                    PointResults(**points) if points is not None else None)
 
     def _ends(self):

@@ -24,7 +24,6 @@ struct Detect_input
   Parameters parameters;
   py::object callback;
   bool per_point = false;
-  std::string policy_name;
 
   Detect_input(const py::object& points, const py::object& normals, const py::object& callback, bool per_point,
                const py::dict& kwargs);

@@ -1,11 +1,15 @@
 // Readers and writers: the formats of the command-line tool, through the
-// tool's own code (tools/feature_curves/Input.h and Output.h), and the
-// package's polylines.  Every file is written to a temporary beside it and
-// renamed into place once complete, as the tool does.
+// tool's own code (tools/feature_curves/: Input.h reads the points,
+// Curve_files.h and Parametric_json.h write the curves, Atomic_output.h puts
+// each file into place once complete, Colors.h gives the colours), and the
+// package's polylines.
 #include "phases.h"
 
+#include "Atomic_output.h"
+#include "Colors.h"
+#include "Curve_files.h"
 #include "Input.h"
-#include "Output.h"
+#include "Parametric_json.h"
 
 #include <CGAL/Feature_curves/IO/read_polylines.h>
 #include <CGAL/Feature_curves/IO/write_polylines.h>
@@ -67,8 +71,7 @@ void write_atomically(const std::string& path, Write&& write)
   py::gil_scoped_release release;
   tool::Atomic_output output(path);
   write(output.stream());
-  if (!output.stream()) throw tool::Output_error("error while writing '" + path + "'");
-  output.commit();
+  output.commit(); // Output_error if writing failed
 }
 
 void write_curves(const std::string& path, const py::object& polylines, const py::object& types,

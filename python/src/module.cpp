@@ -20,7 +20,6 @@ py::dict detect(const py::object& points, const py::object& normals, const py::o
 {
   Detect_input input(points, normals, callback, per_point, parameters);
   const Policy_choice choice = read_policy(policy);
-  input.policy_name = choice.name;
   if (choice.sphere) return detect_sphere(input, *choice.sphere);
   return detect_ellipsoid(input, fc::Oriented_ellipsoid_neighborhood());
 }
@@ -48,6 +47,9 @@ PYBIND11_MODULE(_core, m)
 
   m.def("parameter_table", &fcpy::parameter_table_for_python,
         "The keywords: (name, type, functions taking it, default, meaning) for each.");
+  m.def("detection_parameter_fields", &fcpy::detection_parameter_fields_for_python,
+        "The fields of Detection_parameters: (name, type, default, meaning) for each, in the order of the C++ "
+        "struct.");
   fcpy::bind_phases(m);
   fcpy::bind_parametric(m);
   fcpy::bind_io(m);

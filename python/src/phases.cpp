@@ -1,7 +1,9 @@
-// Each phase as a function of its own, as in C++, and fit_parametric().
-// The wrappers stay thin: read the arrays, call the public function, return
-// arrays.  The points of a phase function are converted to float64 when they
-// are not already (detect() alone reads float32 in place).
+// resolve_detection_parameters(), each phase as a function of its own that
+// takes its result, as in C++, chain_polylines() (the chainer on polylines
+// alone) and fit_parametric().  The wrappers stay thin: read the arrays, call
+// the public function, return arrays.  The points of a phase function are
+// converted to float64 when they are not already (detect() alone reads
+// float32 in place).
 #include "arrays.h"
 #include "parameters.h"
 #include "phases.h"
@@ -14,6 +16,7 @@
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/fit_parametric_curves.h>
 #include <CGAL/Feature_curves/grow_feature_curves.h>
+#include <CGAL/Feature_curves/resolve_detection_parameters.h>
 #include <CGAL/Feature_curves/select_feature_candidates.h>
 
 #include <pybind11/stl.h>
@@ -96,51 +99,75 @@ struct Phase_points
   Point_rows<double> map() const { return {rows_array.data()}; }
 };
 
-py::dict compute_principal_curvatures(const py::object& points, const py::object& normals_,
-                                      const py::object& callback, const py::dict& kwargs)
+// The normals of a phase function, checked against its points (none for None).
+std::optional<Rows> phase_normals(const py::object& normals, const Phase_points& in)
 {
-  const Parameters p = read_parameters(kwargs, CURVATURES, "compute_principal_curvatures");
+  if (normals.is_none()) return std::nullopt;
+  Rows rows = double_rows(normals, "normals");
+  check_same_rows(in.rows_array, rows, "normals");
+  return rows;
+}
+
+py::dict resolve_detection_parameters(const py::object& points, const py::object& normals_, const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, RESOLVE, "resolve_detection_parameters");
   const Phase_points in(points);
-  std::optional<Rows> normals;
-  if (!normals_.is_none()) {
-    normals = double_rows(normals_, "normals");
-    check_same_rows(in.rows_array, *normals, "normals");
+  const std::optional<Rows> normals = phase_normals(normals_, in);
+  fc::Detection_parameters resolved;
+  {
+    py::gil_scoped_release release;
+    const auto np = fcp::combine(make_named_parameters(p, {}), CGAL::parameters::point_map(in.map()));
+    if (normals)
+      resolved = fc::resolve_detection_parameters(
+        in.range(), fcp::combine(np, CGAL::parameters::normal_map(Vector_rows{normals->data()})));
+    else
+      resolved = fc::resolve_detection_parameters(in.range(), np);
   }
+  return parameters_to_python(resolved);
+}
+
+py::dict compute_principal_curvatures(const py::object& points, const py::dict& parameters,
+                                      const py::object& normals_, const py::object& callback)
+{
+  const fc::Detection_parameters p = parameters_from_python(parameters);
+  const Phase_points in(points);
+  const std::optional<Rows> normals = phase_normals(normals_, in);
   Progress_relay relay(callback);
   const std::vector<Curvatures> result = relay.run([&](const std::function<bool(double)>& cb) {
-    const auto np = fcp::combine(make_named_parameters(p, cb), CGAL::parameters::point_map(in.map()));
+    const auto np = fcp::combine(CGAL::parameters::callback(cb), CGAL::parameters::point_map(in.map()));
     if (normals)
       return fc::compute_principal_curvatures(
-        in.range(), fcp::combine(np, CGAL::parameters::normal_map(Vector_rows{normals->data()})));
-    return fc::compute_principal_curvatures(in.range(), np);
+        in.range(), p, fcp::combine(np, CGAL::parameters::normal_map(Vector_rows{normals->data()})));
+    return fc::compute_principal_curvatures(in.range(), p, np);
   });
   py::dict d = curvatures_to_python(result);
   d["interrupted"] = relay.stopped() && result.empty();
   return d;
 }
 
-py::array_t<std::uint8_t> select_feature_candidates(const py::object& curvatures, double ridge, double valley)
+py::array_t<std::uint8_t> select_feature_candidates(const py::object& curvatures, const py::dict& parameters)
 {
+  const fc::Detection_parameters p = parameters_from_python(parameters);
   const std::vector<Curvatures> c = curvatures_from_python(curvatures, std::size_t(-1));
   std::vector<fc::Feature_type> labels;
   {
     py::gil_scoped_release release;
-    labels = fc::select_feature_candidates<CGAL::Parallel_if_available_tag>(c, ridge, valley);
+    labels = fc::select_feature_candidates<CGAL::Parallel_if_available_tag>(c, p);
   }
   return labels_to_python(labels);
 }
 
 template <class Policy>
 py::dict filter_with(const Phase_points& in, const std::vector<Curvatures>& c,
-                     const std::vector<fc::Feature_type>& candidates, const Policy& policy, const Parameters& p,
-                     const py::object& callback)
+                     const std::vector<fc::Feature_type>& candidates, const fc::Detection_parameters& p,
+                     const Policy& policy, const py::object& callback)
 {
   Progress_relay relay(callback);
   const std::vector<fc::Feature_type> features = relay.run([&](const std::function<bool(double)>& cb) {
-    return fc::filter_feature_candidates(
-      in.range(), c, candidates,
-      fcp::combine(make_named_parameters(p, cb), CGAL::parameters::point_map(in.map()),
-                   fcp::neighborhood_policy(policy)));
+    return fc::filter_feature_candidates(in.range(), c, candidates, p,
+                                         fcp::combine(CGAL::parameters::callback(cb),
+                                                      CGAL::parameters::point_map(in.map()),
+                                                      fcp::neighborhood_policy(policy)));
   });
   py::dict d;
   d["features"] = labels_to_python(features);
@@ -149,43 +176,77 @@ py::dict filter_with(const Phase_points& in, const std::vector<Curvatures>& c,
 }
 
 py::dict filter_feature_candidates(const py::object& points, const py::object& curvatures,
-                                   const py::object& candidates, const py::object& policy,
-                                   const py::object& callback, const py::dict& kwargs)
+                                   const py::object& candidates, const py::dict& parameters,
+                                   const py::object& policy, const py::object& callback)
 {
-  const Parameters p = read_parameters(kwargs, FILTER, "filter_feature_candidates");
+  const fc::Detection_parameters p = parameters_from_python(parameters);
   const Phase_points in(points);
   const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.n);
   const std::vector<fc::Feature_type> labels = labels_from_python(candidates, "candidates", in.n);
   const Policy_choice choice = read_policy(policy);
-  if (choice.sphere) return filter_with(in, c, labels, *choice.sphere, p, callback);
-  return filter_with(in, c, labels, fc::Oriented_ellipsoid_neighborhood(), p, callback);
+  if (choice.sphere) return filter_with(in, c, labels, p, *choice.sphere, callback);
+  return filter_with(in, c, labels, p, fc::Oriented_ellipsoid_neighborhood(), callback);
 }
 
 py::dict grow_feature_curves(const py::object& points, const py::object& curvatures, const py::object& features,
-                             const py::dict& kwargs)
+                             const py::dict& parameters)
 {
-  const Parameters p = read_parameters(kwargs, GROW, "grow_feature_curves");
+  const fc::Detection_parameters p = parameters_from_python(parameters);
   const Phase_points in(points);
   const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.n);
   const std::vector<fc::Feature_type> labels = labels_from_python(features, "features", in.n);
   Network network;
   {
     py::gil_scoped_release release;
-    network = fc::grow_feature_curves(
-      in.range(), c, labels, fcp::combine(make_named_parameters(p, {}), CGAL::parameters::point_map(in.map())));
+    network = fc::grow_feature_curves(in.range(), c, labels, p, CGAL::parameters::point_map(in.map()));
   }
-  return network_to_dict(network);
+  py::dict d = network_to_dict(network);
+  py::dict statistics;
+  statistics["grown_polylines"] = network.statistics.grown_polylines;
+  statistics["parameters"] = parameters_to_python(network.statistics.parameters);
+  d["statistics"] = statistics;
+  return d;
 }
 
-py::dict chain_feature_curves(const py::object& polylines, const py::object& types, const py::dict& kwargs)
+// The counts of phase 4, and the parameters.
+py::dict chaining_statistics(const fc::Detection_statistics& s, bool with_parameters)
 {
-  const Parameters p = read_parameters(kwargs, CHAIN, "chain_feature_curves");
+  py::dict statistics;
+  statistics["gaps_bridged"] = s.gaps_bridged;
+  statistics["t_junctions"] = s.t_junctions;
+  statistics["short_curves_removed"] = s.short_curves_removed;
+  if (with_parameters) statistics["parameters"] = parameters_to_python(s.parameters);
+  return statistics;
+}
+
+py::dict chain_feature_curves(const py::object& points, const py::object& candidates, const py::object& polylines,
+                              const py::object& types, const py::dict& parameters)
+{
+  const fc::Detection_parameters p = parameters_from_python(parameters);
+  const Phase_points in(points);
+  const std::vector<fc::Feature_type> labels = labels_from_python(candidates, "candidates", in.n);
+  Network network = network_from_python(polylines, types, py::none());
+  {
+    py::gil_scoped_release release;
+    network = fc::chain_feature_curves(in.range(), labels, std::move(network), p,
+                                       CGAL::parameters::point_map(in.map()));
+  }
+  py::dict d = network_to_dict(network);
+  d["statistics"] = chaining_statistics(network.statistics, true);
+  return d;
+}
+
+py::dict chain_polylines(const py::object& polylines, const py::object& types, const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, CHAIN_POLYLINES, "chain_polylines");
   Network network = network_from_python(polylines, types, py::none());
   {
     py::gil_scoped_release release;
     fc::chain_feature_curves(network, make_named_parameters(p, {}));
   }
-  return network_to_dict(network);
+  py::dict d = network_to_dict(network);
+  d["statistics"] = chaining_statistics(network.statistics, false);
+  return d;
 }
 
 Parametric_network fit_parametric(const py::object& polylines, const py::object& types, double average_spacing,
@@ -207,13 +268,9 @@ Policy_choice read_policy(const py::object& policy)
     if (name == "sphere") choice.sphere = fc::Growing_sphere_neighborhood();
     else if (name != "ellipsoid")
       throw py::value_error("policy must be 'ellipsoid' or 'sphere' (or a neighbourhood object), not '" + name + "'");
-    choice.name = name;
   } else if (py::isinstance<fc::Growing_sphere_neighborhood>(policy)) {
     choice.sphere = policy.cast<fc::Growing_sphere_neighborhood>();
-    choice.name = "sphere";
-  } else if (py::isinstance<fc::Oriented_ellipsoid_neighborhood>(policy)) {
-    choice.name = "ellipsoid";
-  } else {
+  } else if (!py::isinstance<fc::Oriented_ellipsoid_neighborhood>(policy)) {
     throw py::type_error("policy must be 'ellipsoid', 'sphere', OrientedEllipsoidNeighborhood or "
                          "GrowingSphereNeighborhood, not " +
                          std::string(py::str(py::type::handle_of(policy).attr("__name__"))));
@@ -240,16 +297,18 @@ void bind_phases(py::module_& m)
              ", number_of_steps=" + std::to_string(s.number_of_steps()) + ")";
     });
 
-  m.def("compute_principal_curvatures", &compute_principal_curvatures, py::arg("points"), py::arg("normals"),
-        py::arg("callback"), py::arg("parameters"));
-  m.def("select_feature_candidates", &select_feature_candidates, py::arg("curvatures"), py::arg("ridge_threshold"),
-        py::arg("valley_threshold"));
+  m.def("resolve_detection_parameters", &resolve_detection_parameters, py::arg("points"), py::arg("normals"),
+        py::arg("parameters"));
+  m.def("compute_principal_curvatures", &compute_principal_curvatures, py::arg("points"), py::arg("parameters"),
+        py::arg("normals"), py::arg("callback"));
+  m.def("select_feature_candidates", &select_feature_candidates, py::arg("curvatures"), py::arg("parameters"));
   m.def("filter_feature_candidates", &filter_feature_candidates, py::arg("points"), py::arg("curvatures"),
-        py::arg("candidates"), py::arg("policy"), py::arg("callback"), py::arg("parameters"));
+        py::arg("candidates"), py::arg("parameters"), py::arg("policy"), py::arg("callback"));
   m.def("grow_feature_curves", &grow_feature_curves, py::arg("points"), py::arg("curvatures"), py::arg("features"),
         py::arg("parameters"));
-  m.def("chain_feature_curves", &chain_feature_curves, py::arg("polylines"), py::arg("types"),
-        py::arg("parameters"));
+  m.def("chain_feature_curves", &chain_feature_curves, py::arg("points"), py::arg("candidates"),
+        py::arg("polylines"), py::arg("types"), py::arg("parameters"));
+  m.def("chain_polylines", &chain_polylines, py::arg("polylines"), py::arg("types"), py::arg("parameters"));
   m.def("fit_parametric", &fit_parametric, py::arg("polylines"), py::arg("types"), py::arg("average_spacing"),
         py::arg("parameters"));
 }

@@ -20,7 +20,6 @@ typedef fc::Parametric_curve_network<Kernel> Parametric_network;
 struct Policy_choice
 {
   std::optional<fc::Growing_sphere_neighborhood> sphere; // empty: the ellipsoid
-  std::string name = "ellipsoid";
 };
 
 /// TypeError or ValueError for anything else.

@@ -49,8 +49,11 @@ struct Options
   fcpy::Parameters parameters;
 };
 
-void set_value(std::optional<double>& v, const std::string& text) { v = std::stod(text); }
-void set_value(std::optional<bool>& v, const std::string& text) { v = text == "true" || text == "True" || text == "1"; }
+// A number, or true / false as 1 / 0 (what Python's True and False become).
+void set_value(std::optional<double>& v, const std::string& text)
+{
+  v = text == "true" || text == "True" ? 1.0 : text == "false" || text == "False" ? 0.0 : std::stod(text);
+}
 
 Options parse(int argc, char** argv)
 {
@@ -125,7 +128,7 @@ void write_result(std::FILE* f, const Result& r, const Options& o)
   }
   if (!o.fit || r.network.empty()) return;
   const auto np = fcpy::make_named_parameters(o.parameters, {});
-  const auto fitted = fc::fit_parametric_curves(r.network, r.network.statistics.average_spacing, np);
+  const auto fitted = fc::fit_parametric_curves(r.network, r.network.statistics.parameters.average_spacing, np);
   typedef fc::Parametric_segment<Kernel> Segment;
   auto junction = [](std::size_t j) { return j == Segment::no_junction ? -1LL : (long long)(j); };
   for (const Segment& s : fitted.segments) {

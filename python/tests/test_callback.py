@@ -82,12 +82,14 @@ def test_other_exceptions_from_the_callback_propagate(cube):
 
 def test_the_phases_take_a_callback_too(large_cube):
     seen = []
-    c = fc.compute_principal_curvatures(large_cube, callback=lambda a: seen.append(a))
+    p = fc.resolve_detection_parameters(large_cube)
+    c = fc.compute_principal_curvatures(large_cube, p, callback=lambda a: seen.append(a))
     assert seen[-1] == 1.0 and len(c) == len(large_cube)
-    stopped = fc.compute_principal_curvatures(large_cube, callback=lambda a: a < 0.2)
+    stopped = fc.compute_principal_curvatures(large_cube, p, callback=lambda a: a < 0.2)
     assert stopped.interrupted and len(stopped) == 0
-    candidates = fc.select_feature_candidates(c, 0.05, -0.05)
-    labels = fc.filter_feature_candidates(large_cube, c, candidates, neighbor_radius=0.6, callback=lambda a: False)
+    candidates = fc.select_feature_candidates(c, p)
+    assert np.count_nonzero(candidates) > 0
+    labels = fc.filter_feature_candidates(large_cube, c, candidates, p, callback=lambda a: False)
     assert labels.shape == (0,)
 
 

@@ -58,31 +58,33 @@ def test_statistics_count_the_phases_and_give_the_parameters_as_used(cube_networ
     assert s["input_points"] == n and s["distinct_points"] == n
     assert 0 < s["feature_points"] <= s["candidates"] < n
     assert s["interrupted"] is False and cube_network.interrupted is False
-    assert s["average_spacing"] == pytest.approx(SPACING, rel=0.1)
     assert set(s["phase_seconds"]) == {"curvatures", "linearity", "growing", "chaining"}
     assert all(t >= 0 for t in s["phase_seconds"].values())
     p = s["parameters"]
-    omega = p["neighbor_radius"]
+    assert isinstance(p, fc.DetectionParameters)
+    assert p.average_spacing == pytest.approx(SPACING, rel=0.1) and p.noise >= 0
+    assert p.scale_neighbors == 24  # k not given: the scale is measured with the default k
+    omega = p.neighbor_radius
     # The documented defaults, from the measured scale.
     # (The cube's sharp edges raise its estimated noise, hence k above 24.)
-    k = p["number_of_neighbors"]
-    assert 24 <= k <= 256 and p["degree_fitting"] == 2 and p["degree_monge"] == 2
-    assert omega == pytest.approx(2.5 * s["average_spacing"] * (k / 24) ** 0.5, rel=1e-12)
-    assert p["ridge_threshold"] == pytest.approx(0.5 / omega * (k / 24) ** 0.25, rel=1e-12)
-    assert p["valley_threshold"] == pytest.approx(-0.5 / omega * (k / 24) ** 0.25, rel=1e-12)
-    assert p["correlation_radius"] == pytest.approx(3 * omega, rel=1e-12)
-    assert p["maximum_gap_length"] == pytest.approx(4 * omega, rel=1e-12)
-    assert p["minimum_curve_length"] == pytest.approx(3 * omega, rel=1e-12)
-    assert (p["correlation_threshold"], p["ellipsoid_ratio"], p["gap_cone_angle"]) == (0.75, 0.5, 30.0)
-    assert p["join_t_junctions"] is True and p["policy"] == "ellipsoid"
+    k = p.number_of_neighbors
+    assert 24 <= k <= 256 and p.degree_fitting == 2 and p.degree_monge == 2
+    assert omega == pytest.approx(2.5 * p.average_spacing * (k / 24) ** 0.5, rel=1e-12)
+    assert p.ridge_threshold == pytest.approx(0.5 / omega * (k / 24) ** 0.25, rel=1e-12)
+    assert p.valley_threshold == pytest.approx(-0.5 / omega * (k / 24) ** 0.25, rel=1e-12)
+    assert p.correlation_radius == pytest.approx(3 * omega, rel=1e-12)
+    assert p.maximum_gap_length == pytest.approx(4 * omega, rel=1e-12)
+    assert p.minimum_curve_length == pytest.approx(3 * omega, rel=1e-12)
+    assert (p.correlation_threshold, p.ellipsoid_ratio, p.gap_cone_angle) == (0.75, 0.5, 30.0)
+    assert p.join_t_junctions is True
 
 
 def test_given_parameters_are_reported_as_used(cube):
     net = fc.detect(cube[0], neighbor_radius=4.5, ridge_threshold=0.2, number_of_neighbors=30,
                     join_t_junctions=False, policy="sphere")
     p = net.statistics["parameters"]
-    assert (p["neighbor_radius"], p["ridge_threshold"], p["number_of_neighbors"]) == (4.5, 0.2, 30)
-    assert p["correlation_radius"] == 3 * 4.5 and p["join_t_junctions"] is False and p["policy"] == "sphere"
+    assert (p.neighbor_radius, p.ridge_threshold, p.number_of_neighbors, p.scale_neighbors) == (4.5, 0.2, 30, 30)
+    assert p.correlation_radius == 3 * 4.5 and p.join_t_junctions is False
 
 
 def test_per_point_results(cube_network, cube):
@@ -106,7 +108,7 @@ def test_per_point_results(cube_network, cube):
     # Flat faces: zero curvature far from the edges; a ridge candidate is convex.
     assert np.abs(r.curvatures[interior]).max() < 1e-9
     ridge = r.candidates == fc.FeatureType.RIDGE
-    assert np.all(r.curvatures[ridge, 0] > cube_network.statistics["parameters"]["ridge_threshold"])
+    assert np.all(r.curvatures[ridge, 0] > cube_network.statistics["parameters"].ridge_threshold)
     assert fc.detect(cube[0]).point_results is None
 
 
@@ -185,7 +187,9 @@ def test_the_displayed_defaults_are_the_librarys(cube):
         net = fc.detect(cube[0], **{name: default})
         assert len(net.polylines) == len(reference.polylines), name
         assert all(x.tobytes() == y.tobytes() for x, y in zip(net.polylines, reference.polylines)), name
-        assert net.statistics["parameters"][name] == default, name
+        # Every keyword but kappa (folded into omega) is a field of the parameters used.
+        if name != "neighbor_radius_factor":
+            assert getattr(net.statistics["parameters"], name) == default, name
 
 
 def test_every_keyword_reaches_the_library(cube, models_dir):
@@ -196,12 +200,12 @@ def test_every_keyword_reaches_the_library(cube, models_dir):
     assert len(fc.detect(points, ridge_threshold=np.inf).polylines) == 0
     assert len(fc.detect(points, valley_threshold=-np.inf).polylines) == 12
     s = fc.detect(points, valley_threshold=-0.25).statistics
-    assert s["parameters"]["valley_threshold"] == -0.25
-    assert fc.detect(points, number_of_neighbors=40).statistics["parameters"]["number_of_neighbors"] == 40
-    k = b["parameters"]["number_of_neighbors"]
-    omega = fc.detect(points, neighbor_radius_factor=3.0).statistics["parameters"]["neighbor_radius"]
-    assert omega == pytest.approx(3.0 * b["average_spacing"] * (k / 24) ** 0.5, rel=1e-12)
-    assert fc.detect(points, neighbor_radius=6.0).statistics["parameters"]["neighbor_radius"] == 6.0
+    assert s["parameters"].valley_threshold == -0.25
+    assert fc.detect(points, number_of_neighbors=40).statistics["parameters"].number_of_neighbors == 40
+    k = b["parameters"].number_of_neighbors
+    omega = fc.detect(points, neighbor_radius_factor=3.0).statistics["parameters"].neighbor_radius
+    assert omega == pytest.approx(3.0 * b["parameters"].average_spacing * (k / 24) ** 0.5, rel=1e-12)
+    assert fc.detect(points, neighbor_radius=6.0).statistics["parameters"].neighbor_radius == 6.0
     assert fc.detect(points, correlation_threshold=1.0).statistics["feature_points"] == 0
     assert fc.detect(points, correlation_radius=1.0).statistics["feature_points"] != b["feature_points"]
     assert fc.detect(points, ellipsoid_ratio=0.05).statistics["feature_points"] != b["feature_points"]

@@ -1,5 +1,6 @@
 """The manual's Python page runs, and help() and the stubs list every keyword."""
 import ast
+import dataclasses
 import inspect
 import os
 import pydoc
@@ -13,8 +14,9 @@ import pytest
 import feature_curves as fc
 from conftest import required_path
 
-FUNCTIONS = ["detect", "compute_principal_curvatures", "filter_feature_candidates", "grow_feature_curves",
-             "chain_feature_curves", "fit_parametric"]
+FUNCTIONS = ["detect", "resolve_detection_parameters", "chain_polylines", "fit_parametric"]
+PHASES = ["compute_principal_curvatures", "select_feature_candidates", "filter_feature_candidates",
+          "grow_feature_curves", "chain_feature_curves"]
 
 
 def examples_dir():
@@ -38,7 +40,7 @@ def test_the_quickstart_runs(tmp_path, models_dir):
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()
     assert re.fullmatch(r"Network\(\d+ curves: \d+ ridges, \d+ valleys; \d+ junctions\)", lines[0])
-    assert "Feature_curves: ridge_threshold must be positive (+infinity: no ridges)" in lines
+    assert "Feature_curves: ridge_threshold must be positive (+infinity: no ridges), got -1" in lines
     assert any(line.startswith("ParametricNetwork(") for line in lines)
     for name in ("fandisk.ply", "fandisk.polylines.txt", "fandisk.parametric.json"):
         assert (tmp_path / name).stat().st_size > 0, name
@@ -85,8 +87,42 @@ def test_the_table_covers_every_named_parameter_of_detect():
                      "neighbor_radius_factor", "ridge_threshold", "valley_threshold", "correlation_threshold",
                      "correlation_radius", "ellipsoid_ratio", "gap_cone_angle", "maximum_gap_length",
                      "join_t_junctions", "minimum_curve_length"]
+    assert [name for name, *_ in fc.keywords("resolve_detection_parameters")] == names
+    assert [name for name, *_ in fc.keywords("chain_polylines")] == ["neighbor_radius", "gap_cone_angle",
+                                                                    "maximum_gap_length", "join_t_junctions",
+                                                                    "minimum_curve_length"]
     assert [name for name, *_ in fc.keywords("fit_parametric")] == ["fitting_tolerance", "corner_angle",
                                                                    "maximum_control_points"]
+    # The phases take the resolved parameters instead of keywords.
+    for phase in PHASES:
+        assert fc.keywords(phase) == []
+        assert "parameters" in inspect.signature(getattr(fc, phase)).parameters
+
+
+def test_the_defaults_shown_are_those_of_default_parameters():
+    """The library's Default_parameters, as the C++ headers state them: in the
+    keyword defaults and in the meanings of those that follow the data."""
+    header = os.path.join(os.path.dirname(required_path("FEATURE_CURVES_DOC_DIR")), "..", "include", "CGAL",
+                          "Feature_curves", "Default_parameters.h")
+    with open(header) as f:
+        text = f.read()
+    constants = {name: float(value.rstrip("u")) for name, value in
+                 re.findall(r"static constexpr [\w:]+ (\w+) = ([-\w.]+);", text) if value not in ("true", "false")}
+    constants.update({name: value == "true" for name, value in
+                      re.findall(r"static constexpr bool (\w+) = (true|false);", text)})
+    defaults = {name: default for name, _, default, _ in fc.keywords("detect") + fc.keywords("fit_parametric")}
+    for name in ("degree_fitting", "degree_monge", "neighbor_radius_factor", "correlation_threshold",
+                 "ellipsoid_ratio", "gap_cone_angle", "join_t_junctions", "fitting_tolerance", "corner_angle",
+                 "maximum_control_points"):
+        assert defaults[name] == constants[name], name
+    meanings = {name: meaning for name, _, _, meaning in fc.keywords("detect")}
+    assert f"None: {constants['number_of_neighbors']:g}," in meanings["number_of_neighbors"]
+    assert f"at most {constants['maximum_adaptive_neighbors']:g}" in meanings["number_of_neighbors"]
+    assert f"None: {constants['ridge_threshold_factor']:g} / omega" in meanings["ridge_threshold"]
+    assert f"None: {constants['valley_threshold_factor']:g} / omega" in meanings["valley_threshold"]
+    assert f"None: {constants['correlation_radius_factor']:g} omega" in meanings["correlation_radius"]
+    assert f"None: {constants['maximum_gap_factor']:g} omega" in meanings["maximum_gap_length"]
+    assert f"None: {constants['minimum_curve_length_factor']:g} omega" in meanings["minimum_curve_length"]
 
 
 def test_the_stubs_list_every_keyword():
@@ -104,6 +140,10 @@ def test_the_stubs_list_every_keyword():
         python_keywords = [p.name for p in inspect.signature(getattr(fc, function)).parameters.values()
                            if p.kind == inspect.Parameter.KEYWORD_ONLY]
         assert list(keywords) == python_keywords, function
+    classes = {node.name: node for node in tree.body if isinstance(node, ast.ClassDef)}
+    stub_fields = [(node.target.id, ast.literal_eval(node.value)) for node in classes["DetectionParameters"].body
+                   if isinstance(node, ast.AnnAssign)]
+    assert stub_fields == [(f.name, f.default) for f in dataclasses.fields(fc.DetectionParameters)]
     for name in fc.__all__:
         assert any(getattr(node, "name", None) == name or
                    (isinstance(node, ast.Assign) and node.targets[0].id == name) for node in tree.body), name

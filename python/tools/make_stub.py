@@ -1,27 +1,33 @@
-"""Writes the type stubs of feature_curves from their template and the
-module's table of keywords, so that every keyword of the C++ table is in
-them with its type, default and meaning.
+"""Writes the type stubs of feature_curves from their template, the
+module's table of keywords and the fields of DetectionParameters, so that
+every keyword of the C++ table is in them with its type, default and
+meaning, and every field with its type and default.
 
     python3 make_stub.py PACKAGE_PARENT TEMPLATE OUTPUT
 
 PACKAGE_PARENT is the folder holding the built package feature_curves.  In
 TEMPLATE, a line ``@keywords NAME@`` becomes the keyword parameters of the
-function NAME (indented as the marker), and ``@meanings NAME@`` their
-meanings, for its docstring.
+function NAME (indented as the marker), ``@meanings NAME@`` their
+meanings, for its docstring, and ``@fields DetectionParameters@`` the
+fields of that dataclass.
 """
 import re
 import sys
 import textwrap
 
-MARKER = re.compile(r"^(?P<indent>\s*)@(?P<what>keywords|meanings) (?P<function>\w+)@\s*$")
+MARKER = re.compile(r"^(?P<indent>\s*)@(?P<what>keywords|meanings|fields) (?P<function>\w+)@\s*$")
 
 
-def expand(template, keywords):
+def expand(template, keywords, fields):
     out = []
     for line in template.splitlines():
         m = MARKER.match(line)
         if not m:
             out.append(line)
+            continue
+        if m["what"] == "fields":
+            for name, kind, default, _ in fields:
+                out.append(f"{m['indent']}{name}: {kind} = {default!r}")
             continue
         indent, rows = m["indent"], keywords(m["function"])
         if not rows:
@@ -43,7 +49,7 @@ def main(argv):
     import feature_curves
     with open(argv[2], encoding="utf-8") as f:
         template = f.read()
-    stub = expand(template, feature_curves.keywords)
+    stub = expand(template, feature_curves.keywords, feature_curves._core.detection_parameter_fields())
     with open(argv[3], "w", encoding="utf-8") as f:
         f.write(stub)
 
