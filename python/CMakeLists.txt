@@ -14,9 +14,11 @@ find_package(Threads REQUIRED)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/feature_curves)
 # NO_EXTRAS: no link-time optimisation, so that the module's code is compiled
 # as the C++ programs' is (and links in seconds).
+# src/library.cpp alone instantiates the detection (see src/library.h), and
+# src/parametric.cpp the fitter; the others hold the bindings.
 pybind11_add_module(feature_curves_python MODULE NO_EXTRAS
-  src/module.cpp src/parameters.cpp src/arrays.cpp src/detect.cpp src/detect_ellipsoid.cpp src/detect_sphere.cpp
-  src/phases.cpp src/parametric.cpp src/io.cpp)
+  src/library.cpp src/parametric.cpp src/io.cpp src/module.cpp src/parameters.cpp src/arrays.cpp src/detect.cpp
+  src/phases.cpp)
 set_target_properties(feature_curves_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 # The tool's readers and writers serve read_points() and Network.write().
 target_include_directories(feature_curves_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/feature_curves)

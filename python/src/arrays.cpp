@@ -44,16 +44,29 @@ py::array point_array(const py::object& points, const char* name)
   return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
 }
 
-py::array_t<double, py::array::c_style> double_rows(const py::object& values, const char* name, py::ssize_t columns)
+Rows double_rows(const py::object& values, const char* name, py::ssize_t columns)
 {
   return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(as_ndarray(values, name, columns));
 }
 
-void check_same_rows(const py::array& points, const py::array& normals, const char* name)
+Point_arrays::Point_arrays(const py::object& points_, const py::object& normals_)
+  : points(point_array(points_, "points"))
 {
-  if (normals.shape(0) != points.shape(0))
-    throw py::value_error(std::string(name) + " must have one row per point: " + std::to_string(normals.shape(0)) +
+  if (normals_.is_none()) return;
+  normals = double_rows(normals_, "normals");
+  if (normals->shape(0) != points.shape(0))
+    throw py::value_error("normals must have one row per point: " + std::to_string(normals->shape(0)) +
                           " rows for " + std::to_string(points.shape(0)) + " points");
+}
+
+Point_input Point_arrays::input() const
+{
+  Point_input in;
+  if (py::isinstance<py::array_t<float>>(points)) in.points.floats = static_cast<const float*>(points.data());
+  else in.points.doubles = static_cast<const double*>(points.data());
+  in.size = size();
+  if (normals) in.normals = normals->data();
+  return in;
 }
 
 py::array_t<double> to_array(const std::vector<Point_3>& points)
@@ -123,10 +136,10 @@ Point_outputs::Point_outputs(std::size_t n, bool wanted)
   for (py::array* a : std::initializer_list<py::array*>{&curvatures, &d_max, &d_min, &normals, &valid, &candidates,
                                                         &features})
     std::memset(a->mutable_data(), 0, std::size_t(a->nbytes()));
-  curvature_map = {curvatures.mutable_data(), d_max.mutable_data(), d_min.mutable_data(), normals.mutable_data(),
-                   valid.mutable_data()};
-  candidate_map.labels = candidates.mutable_data();
-  feature_map.labels = features.mutable_data();
+  maps.curvatures = {curvatures.mutable_data(), d_max.mutable_data(), d_min.mutable_data(), normals.mutable_data(),
+                     valid.mutable_data()};
+  maps.candidates.labels = candidates.mutable_data();
+  maps.features.labels = features.mutable_data();
 }
 
 py::dict Point_outputs::curvature_arrays() const
@@ -142,7 +155,7 @@ py::dict Point_outputs::curvature_arrays() const
 
 void Point_outputs::store(py::dict& out) const
 {
-  if (curvature_map.curvatures == nullptr) return;
+  if (maps.curvatures.curvatures == nullptr) return;
   py::dict p = curvature_arrays();
   p["candidates"] = candidates;
   p["features"] = features;

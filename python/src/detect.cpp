@@ -1,23 +1,17 @@
-// detect(): reading the input, and the result as Python objects (detect.h).
+// detect(): reading the input, the run, and the result as Python objects (detect.h).
 #include "detect.h"
+
+#include "arrays.h"
+#include "library.h"
+#include "parameters.h"
+#include "phases.h"
+#include "progress.h"
 
 namespace feature_curves_python {
 
-Detect_input::Detect_input(const py::object& points_, const py::object& normals_, const py::object& callback_,
-                           bool per_point_, const py::dict& kwargs)
-  : points(point_array(points_, "points")), parameters(read_parameters(kwargs, DETECT, "detect")),
-    callback(callback_), per_point(per_point_)
-{
-  if (!callback.is_none() && !PyCallable_Check(callback.ptr()))
-    throw py::type_error("callback must be callable or None");
-  if (!normals_.is_none()) {
-    normals = double_rows(normals_, "normals");
-    check_same_rows(points, *normals, "normals");
-  }
-}
-
 namespace {
 
+// The statistics of a run ("parameters" only when it was not interrupted).
 py::dict statistics_to_dict(const fc::Detection_statistics& s)
 {
   py::dict d;
@@ -34,20 +28,28 @@ py::dict statistics_to_dict(const fc::Detection_statistics& s)
   for (int i = 0; i < 4; ++i) seconds[phases[i]] = s.phase_seconds[i];
   d["phase_seconds"] = seconds;
   d["interrupted"] = s.interrupted;
+  if (!s.interrupted) d["parameters"] = parameters_to_python(s.parameters);
   return d;
 }
 
 } // namespace
 
-py::dict detect_result(const Network& network, const Detect_input& input, const Point_outputs& outputs)
+py::dict detect(const py::object& points, const py::object& normals, const py::object& policy_,
+                const py::object& callback, bool per_point, const py::dict& kwargs)
 {
+  const Point_arrays input(points, normals);
+  const Parameters parameters = read_parameters(kwargs, DETECT, "detect");
+  const Chosen_neighborhood policy = read_policy(policy_);
+  if (!callback.is_none() && !PyCallable_Check(callback.ptr()))
+    throw py::type_error("callback must be callable or None");
+  const Point_outputs outputs(input.size(), per_point);
+  Progress_relay relay(callback);
+  const Network network = relay.run([&](const library::Callback& cb) {
+    return library::detect(input.input(), parameters, policy, cb, outputs.maps);
+  });
   py::dict out = network_to_dict(network);
-  py::dict statistics = statistics_to_dict(network.statistics);
-  if (!network.statistics.interrupted) {
-    statistics["parameters"] = parameters_to_python(network.statistics.parameters);
-    outputs.store(out);
-  }
-  out["statistics"] = statistics;
+  if (!network.statistics.interrupted) outputs.store(out);
+  out["statistics"] = statistics_to_dict(network.statistics);
   return out;
 }
 

@@ -3,6 +3,7 @@
 // Curve_files.h and Parametric_json.h write the curves, Atomic_output.h puts
 // each file into place once complete, Colors.h gives the colours), and the
 // package's polylines.
+#include "arrays.h"
 #include "phases.h"
 
 #include "Atomic_output.h"

@@ -13,19 +13,6 @@
 #define FEATURE_CURVES_VERSION "unknown"
 #endif
 
-namespace feature_curves_python {
-
-py::dict detect(const py::object& points, const py::object& normals, const py::object& policy,
-                const py::object& callback, bool per_point, const py::dict& parameters)
-{
-  Detect_input input(points, normals, callback, per_point, parameters);
-  const Policy_choice choice = read_policy(policy);
-  if (choice.sphere) return detect_sphere(input, *choice.sphere);
-  return detect_ellipsoid(input, fc::Oriented_ellipsoid_neighborhood());
-}
-
-} // namespace feature_curves_python
-
 namespace py = pybind11;
 
 PYBIND11_MODULE(_core, m)

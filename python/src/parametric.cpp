@@ -1,6 +1,12 @@
-// The result of fit_parametric(): the segments' parameters as arrays, one
-// row per segment, read from the C++ network that the object keeps.
+// fit_parametric(): fit_parametric_curves() on the curves, and its result,
+// the segments' parameters as arrays, one row per segment, read from the C++
+// network that the object keeps.  (The fitter shares nothing with the
+// detection: it is instantiated here, beside library.cpp.)
+#include "arrays.h"
+#include "parameters.h"
 #include "phases.h"
+
+#include <CGAL/Feature_curves/fit_parametric_curves.h>
 
 #include <pybind11/stl.h>
 
@@ -37,10 +43,21 @@ py::array_t<double> rows_per_segment(const Parametric_network& n, F&& value)
 
 long long junction_index(std::size_t j) { return j == Segment::no_junction ? -1 : (long long)(j); }
 
+Parametric_network fit_parametric(const py::object& polylines, const py::object& types, double average_spacing,
+                                  const py::dict& kwargs)
+{
+  const Parameters p = read_parameters(kwargs, FIT, "fit_parametric");
+  const Network network = network_from_python(polylines, types, py::none());
+  py::gil_scoped_release release;
+  return fc::fit_parametric_curves(network, average_spacing, make_named_parameters(p, {}));
+}
+
 } // namespace
 
 void bind_parametric(py::module_& m)
 {
+  m.def("fit_parametric", &fit_parametric, py::arg("polylines"), py::arg("types"), py::arg("average_spacing"),
+        py::arg("parameters"));
   py::class_<Parametric_network>(m, "ParametricNetwork", "The C++ result of fit_parametric_curves().")
     .def("__len__", &Parametric_network::size)
     .def_property_readonly("types", [](const Parametric_network& n) {

@@ -1,33 +1,21 @@
 // resolve_detection_parameters(), each phase as a function of its own that
-// takes its result, as in C++, chain_polylines() (the chainer on polylines
-// alone) and fit_parametric().  The wrappers stay thin: read the arrays, call
-// the public function, return arrays.  The points of a phase function are
-// converted to float64 when they are not already (detect() alone reads
-// float32 in place).
+// takes its result, as in C++, and chain_polylines() (the chainer on
+// polylines alone).  The wrappers stay thin: read the arrays, call the
+// library (library.h) with the GIL released, return arrays.
 #include "arrays.h"
+#include "library.h"
 #include "parameters.h"
 #include "phases.h"
 #include "progress.h"
 
-#include <CGAL/Feature_curves/Growing_sphere_neighborhood.h>
-#include <CGAL/Feature_curves/Oriented_ellipsoid_neighborhood.h>
-#include <CGAL/Feature_curves/chain_feature_curves.h>
-#include <CGAL/Feature_curves/compute_principal_curvatures.h>
-#include <CGAL/Feature_curves/filter_feature_candidates.h>
-#include <CGAL/Feature_curves/fit_parametric_curves.h>
-#include <CGAL/Feature_curves/grow_feature_curves.h>
-#include <CGAL/Feature_curves/resolve_detection_parameters.h>
-#include <CGAL/Feature_curves/select_feature_candidates.h>
-
-#include <pybind11/stl.h>
-
 #include <cstring>
+#include <utility>
 
 namespace feature_curves_python {
 
 namespace {
 
-typedef py::array_t<double, py::array::c_style> Rows;
+typedef library::Labels Labels;
 
 // The per-point curvatures, from their arrays (a PrincipalCurvatures).
 std::vector<Curvatures> curvatures_from_python(const py::object& c, std::size_t expected)
@@ -61,7 +49,7 @@ std::vector<Curvatures> curvatures_from_python(const py::object& c, std::size_t 
 py::dict curvatures_to_python(const std::vector<Curvatures>& curvatures)
 {
   Point_outputs arrays(curvatures.size(), true);
-  for (std::size_t i = 0; i < curvatures.size(); ++i) put(arrays.curvature_map, i, curvatures[i]);
+  for (std::size_t i = 0; i < curvatures.size(); ++i) put(arrays.maps.curvatures, i, curvatures[i]);
   return arrays.curvature_arrays();
 }
 
@@ -87,59 +75,26 @@ py::array_t<std::uint8_t> labels_to_python(const std::vector<fc::Feature_type>& 
   return a;
 }
 
-// The points of a phase function: float64 rows, read in place by the library.
-struct Phase_points
-{
-  Rows rows_array;
-  std::size_t n;
-  explicit Phase_points(const py::object& points)
-    : rows_array(double_rows(points, "points")), n(std::size_t(rows_array.shape(0)))
-  {}
-  Index_range range() const { return rows(n); }
-  Point_rows<double> map() const { return {rows_array.data()}; }
-};
-
-// The normals of a phase function, checked against its points (none for None).
-std::optional<Rows> phase_normals(const py::object& normals, const Phase_points& in)
-{
-  if (normals.is_none()) return std::nullopt;
-  Rows rows = double_rows(normals, "normals");
-  check_same_rows(in.rows_array, rows, "normals");
-  return rows;
-}
-
-py::dict resolve_detection_parameters(const py::object& points, const py::object& normals_, const py::dict& kwargs)
+py::dict resolve_detection_parameters(const py::object& points, const py::object& normals, const py::dict& kwargs)
 {
   const Parameters p = read_parameters(kwargs, RESOLVE, "resolve_detection_parameters");
-  const Phase_points in(points);
-  const std::optional<Rows> normals = phase_normals(normals_, in);
+  const Point_arrays in(points, normals);
   fc::Detection_parameters resolved;
   {
     py::gil_scoped_release release;
-    const auto np = fcp::combine(make_named_parameters(p, {}), CGAL::parameters::point_map(in.map()));
-    if (normals)
-      resolved = fc::resolve_detection_parameters(
-        in.range(), fcp::combine(np, CGAL::parameters::normal_map(Vector_rows{normals->data()})));
-    else
-      resolved = fc::resolve_detection_parameters(in.range(), np);
+    resolved = library::resolve_detection_parameters(in.input(), p);
   }
   return parameters_to_python(resolved);
 }
 
 py::dict compute_principal_curvatures(const py::object& points, const py::dict& parameters,
-                                      const py::object& normals_, const py::object& callback)
+                                      const py::object& normals, const py::object& callback)
 {
   const fc::Detection_parameters p = parameters_from_python(parameters);
-  const Phase_points in(points);
-  const std::optional<Rows> normals = phase_normals(normals_, in);
+  const Point_arrays in(points, normals);
   Progress_relay relay(callback);
-  const std::vector<Curvatures> result = relay.run([&](const std::function<bool(double)>& cb) {
-    const auto np = fcp::combine(CGAL::parameters::callback(cb), CGAL::parameters::point_map(in.map()));
-    if (normals)
-      return fc::compute_principal_curvatures(
-        in.range(), p, fcp::combine(np, CGAL::parameters::normal_map(Vector_rows{normals->data()})));
-    return fc::compute_principal_curvatures(in.range(), p, np);
-  });
+  const std::vector<Curvatures> result = relay.run(
+    [&](const library::Callback& cb) { return library::compute_principal_curvatures(in.input(), p, cb); });
   py::dict d = curvatures_to_python(result);
   d["interrupted"] = relay.stopped() && result.empty();
   return d;
@@ -149,25 +104,26 @@ py::array_t<std::uint8_t> select_feature_candidates(const py::object& curvatures
 {
   const fc::Detection_parameters p = parameters_from_python(parameters);
   const std::vector<Curvatures> c = curvatures_from_python(curvatures, std::size_t(-1));
-  std::vector<fc::Feature_type> labels;
+  Labels labels;
   {
     py::gil_scoped_release release;
-    labels = fc::select_feature_candidates<CGAL::Parallel_if_available_tag>(c, p);
+    labels = library::select_feature_candidates(c, p);
   }
   return labels_to_python(labels);
 }
 
-template <class Policy>
-py::dict filter_with(const Phase_points& in, const std::vector<Curvatures>& c,
-                     const std::vector<fc::Feature_type>& candidates, const fc::Detection_parameters& p,
-                     const Policy& policy, const py::object& callback)
+py::dict filter_feature_candidates(const py::object& points, const py::object& curvatures,
+                                   const py::object& candidates, const py::dict& parameters,
+                                   const py::object& policy_, const py::object& callback)
 {
+  const fc::Detection_parameters p = parameters_from_python(parameters);
+  const Point_arrays in(points, py::none());
+  const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.size());
+  const Labels labels = labels_from_python(candidates, "candidates", in.size());
+  const Chosen_neighborhood policy = read_policy(policy_);
   Progress_relay relay(callback);
-  const std::vector<fc::Feature_type> features = relay.run([&](const std::function<bool(double)>& cb) {
-    return fc::filter_feature_candidates(in.range(), c, candidates, p,
-                                         fcp::combine(CGAL::parameters::callback(cb),
-                                                      CGAL::parameters::point_map(in.map()),
-                                                      fcp::neighborhood_policy(policy)));
+  const Labels features = relay.run([&](const library::Callback& cb) {
+    return library::filter_feature_candidates(in.input(), c, labels, p, policy, cb);
   });
   py::dict d;
   d["features"] = labels_to_python(features);
@@ -175,30 +131,17 @@ py::dict filter_with(const Phase_points& in, const std::vector<Curvatures>& c,
   return d;
 }
 
-py::dict filter_feature_candidates(const py::object& points, const py::object& curvatures,
-                                   const py::object& candidates, const py::dict& parameters,
-                                   const py::object& policy, const py::object& callback)
-{
-  const fc::Detection_parameters p = parameters_from_python(parameters);
-  const Phase_points in(points);
-  const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.n);
-  const std::vector<fc::Feature_type> labels = labels_from_python(candidates, "candidates", in.n);
-  const Policy_choice choice = read_policy(policy);
-  if (choice.sphere) return filter_with(in, c, labels, p, *choice.sphere, callback);
-  return filter_with(in, c, labels, p, fc::Oriented_ellipsoid_neighborhood(), callback);
-}
-
 py::dict grow_feature_curves(const py::object& points, const py::object& curvatures, const py::object& features,
                              const py::dict& parameters)
 {
   const fc::Detection_parameters p = parameters_from_python(parameters);
-  const Phase_points in(points);
-  const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.n);
-  const std::vector<fc::Feature_type> labels = labels_from_python(features, "features", in.n);
+  const Point_arrays in(points, py::none());
+  const std::vector<Curvatures> c = curvatures_from_python(curvatures, in.size());
+  const Labels labels = labels_from_python(features, "features", in.size());
   Network network;
   {
     py::gil_scoped_release release;
-    network = fc::grow_feature_curves(in.range(), c, labels, p, CGAL::parameters::point_map(in.map()));
+    network = library::grow_feature_curves(in.input(), c, labels, p);
   }
   py::dict d = network_to_dict(network);
   py::dict statistics;
@@ -208,7 +151,7 @@ py::dict grow_feature_curves(const py::object& points, const py::object& curvatu
   return d;
 }
 
-// The counts of phase 4, and the parameters.
+// The counts of phase 4, and the parameters when they are known.
 py::dict chaining_statistics(const fc::Detection_statistics& s, bool with_parameters)
 {
   py::dict statistics;
@@ -223,13 +166,12 @@ py::dict chain_feature_curves(const py::object& points, const py::object& candid
                               const py::object& types, const py::dict& parameters)
 {
   const fc::Detection_parameters p = parameters_from_python(parameters);
-  const Phase_points in(points);
-  const std::vector<fc::Feature_type> labels = labels_from_python(candidates, "candidates", in.n);
+  const Point_arrays in(points, py::none());
+  const Labels labels = labels_from_python(candidates, "candidates", in.size());
   Network network = network_from_python(polylines, types, py::none());
   {
     py::gil_scoped_release release;
-    network = fc::chain_feature_curves(in.range(), labels, std::move(network), p,
-                                       CGAL::parameters::point_map(in.map()));
+    network = library::chain_feature_curves(in.input(), labels, std::move(network), p);
   }
   py::dict d = network_to_dict(network);
   d["statistics"] = chaining_statistics(network.statistics, true);
@@ -242,40 +184,29 @@ py::dict chain_polylines(const py::object& polylines, const py::object& types, c
   Network network = network_from_python(polylines, types, py::none());
   {
     py::gil_scoped_release release;
-    fc::chain_feature_curves(network, make_named_parameters(p, {}));
+    library::chain_polylines(network, p);
   }
   py::dict d = network_to_dict(network);
   d["statistics"] = chaining_statistics(network.statistics, false);
   return d;
 }
 
-Parametric_network fit_parametric(const py::object& polylines, const py::object& types, double average_spacing,
-                                  const py::dict& kwargs)
-{
-  const Parameters p = read_parameters(kwargs, FIT, "fit_parametric");
-  const Network network = network_from_python(polylines, types, py::none());
-  py::gil_scoped_release release;
-  return fc::fit_parametric_curves(network, average_spacing, make_named_parameters(p, {}));
-}
-
 } // namespace
 
-Policy_choice read_policy(const py::object& policy)
+Chosen_neighborhood read_policy(const py::object& policy)
 {
-  Policy_choice choice;
   if (py::isinstance<py::str>(policy)) {
     const std::string name = py::str(policy);
-    if (name == "sphere") choice.sphere = fc::Growing_sphere_neighborhood();
-    else if (name != "ellipsoid")
-      throw py::value_error("policy must be 'ellipsoid' or 'sphere' (or a neighbourhood object), not '" + name + "'");
-  } else if (py::isinstance<fc::Growing_sphere_neighborhood>(policy)) {
-    choice.sphere = policy.cast<fc::Growing_sphere_neighborhood>();
-  } else if (!py::isinstance<fc::Oriented_ellipsoid_neighborhood>(policy)) {
-    throw py::type_error("policy must be 'ellipsoid', 'sphere', OrientedEllipsoidNeighborhood or "
-                         "GrowingSphereNeighborhood, not " +
-                         std::string(py::str(py::type::handle_of(policy).attr("__name__"))));
+    if (name == "sphere") return Chosen_neighborhood(fc::Growing_sphere_neighborhood());
+    if (name == "ellipsoid") return Chosen_neighborhood();
+    throw py::value_error("policy must be 'ellipsoid' or 'sphere' (or a neighbourhood object), not '" + name + "'");
   }
-  return choice;
+  if (py::isinstance<fc::Growing_sphere_neighborhood>(policy))
+    return Chosen_neighborhood(policy.cast<fc::Growing_sphere_neighborhood>());
+  if (py::isinstance<fc::Oriented_ellipsoid_neighborhood>(policy)) return Chosen_neighborhood();
+  throw py::type_error("policy must be 'ellipsoid', 'sphere', OrientedEllipsoidNeighborhood or "
+                       "GrowingSphereNeighborhood, not " +
+                       std::string(py::str(py::type::handle_of(policy).attr("__name__"))));
 }
 
 void bind_phases(py::module_& m)
@@ -309,8 +240,6 @@ void bind_phases(py::module_& m)
   m.def("chain_feature_curves", &chain_feature_curves, py::arg("points"), py::arg("candidates"),
         py::arg("polylines"), py::arg("types"), py::arg("parameters"));
   m.def("chain_polylines", &chain_polylines, py::arg("polylines"), py::arg("types"), py::arg("parameters"));
-  m.def("fit_parametric", &fit_parametric, py::arg("polylines"), py::arg("types"), py::arg("average_spacing"),
-        py::arg("parameters"));
 }
 
 } // namespace feature_curves_python
