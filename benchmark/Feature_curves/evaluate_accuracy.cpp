@@ -137,7 +137,8 @@ const std::vector<Shape_spec>& all_shapes()
                                          {"cube", 60000, 2},
                                          {"parallel_ridges", 50000, 3},
                                          {"fandisk", 60000, 4},
-                                         {"graded_cylinder", 60000, 5}};
+                                         {"graded_cylinder", 60000, 5},
+                                         {"scanned_fandisk", 60000, 6}};
   return s;
 }
 
@@ -161,6 +162,8 @@ struct Options
   std::string out = "accuracy_results";
   std::string data_dir = FEATURE_CURVES_SHARED_DATA_DIR;
   std::string models_dir = FEATURE_CURVES_MODELS_DIR;
+  std::vector<std::string> abc_sets; // empty: every variant of abc_variants()
+  std::string abc_split = "all";     // all, tuning or held-out (see abc_in_split)
   double min_f1 = -1;
   // The grid of --tune-vcm (radii in s); the defaults are the last stage of the search.
   std::vector<double> vcm_offsets{4, 6, 8, 12};
@@ -520,6 +523,8 @@ Shape make_shape(const Shape_spec& spec, std::size_t n, const Options& options)
   if (spec.name == "parallel_ridges") return parallel_ridges(n, spec.seed);
   if (spec.name == "fandisk") return fandisk((fs::path(options.models_dir) / "fandisk.off").string(), n, spec.seed);
   if (spec.name == "graded_cylinder") return graded_cylinder(n, spec.seed);
+  if (spec.name == "scanned_fandisk")
+    return fandisk((fs::path(options.models_dir) / "fandisk.off").string(), n, spec.seed, Mesh_sampling::SCAN_LINES);
   throw std::invalid_argument("unknown shape " + spec.name);
 }
 
@@ -706,7 +711,8 @@ void usage(std::ostream& os)
   os << "evaluate_accuracy: accuracy of detect_feature_curves() on shapes with exact ground truth\n"
         "  --quick            a small subset for a CTest regression run (cube and t_sphere,\n"
         "                     20k points, noise 0 and 0.3%, no ABC)\n"
-        "  --shapes a,b,...   among t_sphere, cube, parallel_ridges, fandisk, graded_cylinder\n"
+        "  --shapes a,b,...   among t_sphere, cube, parallel_ridges, fandisk, graded_cylinder,\n"
+        "                     scanned_fandisk\n"
         "                     (none: only the ABC clouds)\n"
         "  --noise 0,0.1,...  noise levels, in percent of the bounding-box diagonal\n"
         "                     (standard deviation of each coordinate)\n"
@@ -723,6 +729,12 @@ void usage(std::ostream& os)
      << FEATURE_CURVES_MODELS_DIR
      << ")\n"
         "  --no-abc           skip the labelled ABC clouds\n"
+        "  --abc-sets a,...   among clean, noise_0.04 (the data's folders), clean_no_normals, clean+0.1%,\n"
+        "                     clean+0.2%, clean+0.5% (the clean clouds with Gaussian noise added, sigma of\n"
+        "                     each coordinate that share of the diagonal, scored against the clean positions\n"
+        "                     of their labelled points; seed from the model's name and --draw); default all\n"
+        "  --abc-split S      all (default), tuning (the models at even positions in name order) or\n"
+        "                     held-out (the odd ones): defaults are tuned on the first half only\n"
         "  --no-normals       do not give the exact normals to the detector (it then orients its own)\n"
         "  --write-curves     also write the detected and true curves (.polylines.txt) into DIR/curves\n"
         "  --min-f1 F         exit with status 1 if a run of the default method (or of parametric)\n"
@@ -765,6 +777,12 @@ bool parse(int argc, char** argv, Options& o)
     else if (a == "--data") o.data_dir = value();
     else if (a == "--models") o.models_dir = value();
     else if (a == "--no-abc") o.abc = false;
+    else if (a == "--abc-sets") o.abc_sets = split(value());
+    else if (a == "--abc-split") {
+      o.abc_split = value();
+      if (o.abc_split != "all" && o.abc_split != "tuning" && o.abc_split != "held-out")
+        throw std::invalid_argument("--abc-split takes all, tuning or held-out");
+    }
     else if (a == "--no-normals") o.normals = false;
     else if (a == "--write-curves") o.write_curves = true;
     else if (a == "--min-f1") o.min_f1 = std::stod(value());
@@ -914,6 +932,139 @@ void score_against_truth(Row& row, const Run_output& out, const Prepared_shape& 
 }
 
 // --tune-vcm: the grid of the VCM parameters.
+// The sets of ABC clouds evaluated: the two folders of the data, and the
+// clean clouds with Gaussian noise added (sigma of each coordinate a
+// percentage of the bounding-box diagonal, as for the synthetic shapes) or
+// with their normals dropped.
+struct Abc_variant
+{
+  std::string name;   // row set "abc_" + name
+  std::string folder; // clean or noise_0.04
+  double noise_percent = 0;
+  bool normals = true;
+};
+
+const std::vector<Abc_variant>& abc_variants()
+{
+  static const std::vector<Abc_variant> v{{"clean", "clean", 0, true},
+                                          {"noise_0.04", "noise_0.04", 0, true},
+                                          {"clean_no_normals", "clean", 0, false},
+                                          {"clean+0.1%", "clean", 0.1, true},
+                                          {"clean+0.2%", "clean", 0.2, true},
+                                          {"clean+0.5%", "clean", 0.5, true}};
+  return v;
+}
+
+std::vector<Abc_variant> selected_abc_variants(const Options& o)
+{
+  if (o.abc_sets.empty()) return abc_variants();
+  std::vector<Abc_variant> out;
+  for (const std::string& name : o.abc_sets) {
+    const auto it = std::find_if(abc_variants().begin(), abc_variants().end(),
+                                 [&](const Abc_variant& v) { return v.name == name; });
+    if (it == abc_variants().end()) throw std::invalid_argument("unknown ABC set " + name + " (--help lists them)");
+    out.push_back(*it);
+  }
+  return out;
+}
+
+// The models are split once, by their sorted position, into a tuning half
+// (even positions) and a held-out half (odd positions): defaults are tuned
+// on the first only, and the second shows whether they carry over.
+bool abc_in_split(const std::string& split, std::size_t position)
+{
+  if (split == "tuning") return position % 2 == 0;
+  if (split == "held-out") return position % 2 == 1;
+  return true;
+}
+
+// The seed of the noise added to an ABC model: from its name and the draw.
+unsigned abc_noise_seed(const std::string& model, unsigned draw)
+{
+  unsigned seed = 7919;
+  for (char c : model) seed = seed * 31 + unsigned(c);
+  return seed + 100 * draw;
+}
+
+void add_gaussian_noise(Labelled_cloud& cloud, double percent, unsigned seed)
+{
+  const double sigma = percent / 100 * bounding_box_diagonal(cloud.points);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, sigma);
+  for (Point_3& p : cloud.points) {
+    const double dx = g(rng), dy = g(rng), dz = g(rng);
+    p = Point_3(p.x() + dx, p.y() + dy, p.z() + dz);
+  }
+}
+
+std::vector<fs::path> abc_files(const fs::path& folder)
+{
+  std::vector<fs::path> files;
+  if (fs::is_directory(folder))
+    for (const auto& e : fs::directory_iterator(folder))
+      if (e.path().extension() == ".ply") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Every method on one cloud of a variant, scored against its labels, which
+// stay those of the clean cloud when noise is added (the labels mark the
+// points of the sharp edges, wherever noise moves them).
+void evaluate_abc_cloud(const Options& o, const Abc_variant& variant, const fs::path& file,
+                        const std::vector<Method>& methods, Warnings& warnings, std::vector<Row>& rows)
+{
+  Labelled_cloud cloud;
+  std::string error;
+  if (!read_labelled_cloud(file.string(), cloud, error)) {
+    warnings.add("ABC: " + error);
+    return;
+  }
+  const std::string model = file.stem().string(), where = "ABC " + variant.name + "/" + model;
+  const double s = clean_spacing(cloud.points); // of the clean cloud, as for the synthetic shapes
+  if (variant.noise_percent > 0) {
+    add_gaussian_noise(cloud, variant.noise_percent, abc_noise_seed(model, o.draw));
+  }
+  const Sample_set truth = sample_points(cloud.edge_points);
+  std::cerr << where << ": " << cloud.points.size() << " points, " << cloud.edge_points.size() << " labelled\n";
+  const bool normals = o.normals && variant.normals;
+  const auto runs = run_methods(methods, cloud.points, normals ? cloud.normals : std::vector<Vector_3>(), s, where,
+                                warnings);
+  for (const auto& run : runs) {
+    const Method& m = run.first;
+    Row row = score_run(run.second, truth, {}, false, s, Scoring_region(), Scoring_region(), where + " " + m.label,
+                        warnings);
+    if (m.key == "ellipsoid" || m.key == "parametric") count_numbers(row, run.second);
+    row.set = "abc_" + variant.name;
+    row.model = model;
+    row.noise_percent = variant.noise_percent;
+    row.method = m.key;
+    row.method_label = m.label;
+    row.points = cloud.points.size();
+    row.s = s;
+    std::cerr << "  " << where << " " << m.label << ": F1 @2s " << fixed(row.curve.f1[1]) << "\n";
+    rows.push_back(row);
+  }
+}
+
+std::vector<Row> evaluate_abc(const Options& o, const std::vector<Abc_variant>& variants,
+                              const std::vector<Method>& methods, std::ostringstream& notes, Warnings& warnings)
+{
+  std::vector<Row> rows;
+  const fs::path abc_dir = fs::path(o.data_dir) / "abc_labeled";
+  if (!fs::is_directory(abc_dir)) {
+    notes << "ABC clouds skipped: " << abc_dir.string() << " is absent.\n";
+    return rows;
+  }
+  if (o.abc_split != "all") notes << "ABC clouds: the " << o.abc_split << " half of the models only.\n";
+  for (const Abc_variant& variant : variants) {
+    const std::vector<fs::path> files = abc_files(abc_dir / variant.folder);
+    if (files.empty()) notes << "ABC " << variant.name << ": no .ply files in " << (abc_dir / variant.folder).string() << "\n";
+    for (std::size_t i = 0; i < files.size(); ++i)
+      if (abc_in_split(o.abc_split, i)) evaluate_abc_cloud(o, variant, files[i], methods, warnings, rows);
+  }
+  return rows;
+}
+
 int tune_vcm(const Options& o)
 {
   Options t = o;
@@ -1038,51 +1189,9 @@ int main(int argc, char** argv)
   }
 
   // The labelled ABC clouds.
+  const std::vector<Abc_variant> abc_sets = selected_abc_variants(o);
   std::vector<Row> abc_rows;
-  const fs::path abc_dir = fs::path(o.data_dir) / "abc_labeled";
-  const std::vector<std::string> abc_sets{"clean", "noise_0.04"};
-  if (o.abc) {
-    if (!fs::is_directory(abc_dir)) {
-      notes << "ABC clouds skipped: " << abc_dir.string() << " is absent.\n";
-    } else {
-      for (const std::string& set : abc_sets) {
-        std::vector<fs::path> files;
-        if (fs::is_directory(abc_dir / set))
-          for (const auto& e : fs::directory_iterator(abc_dir / set))
-            if (e.path().extension() == ".ply") files.push_back(e.path());
-        std::sort(files.begin(), files.end());
-        if (files.empty()) notes << "ABC " << set << ": no .ply files in " << (abc_dir / set).string() << "\n";
-        for (const fs::path& file : files) {
-          Labelled_cloud cloud;
-          std::string error;
-          if (!read_labelled_cloud(file.string(), cloud, error)) {
-            warnings.add("ABC: " + error);
-            continue;
-          }
-          const double s = clean_spacing(cloud.points);
-          const Sample_set truth = sample_points(cloud.edge_points);
-          std::cerr << "ABC " << set << "/" << file.stem().string() << ": " << cloud.points.size() << " points, "
-                    << cloud.edge_points.size() << " labelled\n";
-          const auto runs = run_methods(methods, cloud.points, o.normals ? cloud.normals : std::vector<Vector_3>(), s,
-                                        "ABC " + set + "/" + file.stem().string(), warnings);
-          for (const auto& run : runs) {
-            const Method& m = run.first;
-            const Run_output& out = run.second;
-            const std::string where = "ABC " + set + "/" + file.stem().string() + " " + m.label;
-            Row row = score_run(out, truth, {}, false, s, Scoring_region(), Scoring_region(), where, warnings);
-            if (m.key == "ellipsoid" || m.key == "parametric") count_numbers(row, out);
-            row.set = "abc_" + set;
-            row.model = file.stem().string();
-            row.method = m.key;
-            row.method_label = m.label;
-            row.points = cloud.points.size();
-            row.s = s;
-            abc_rows.push_back(row);
-          }
-        }
-      }
-    }
-  }
+  if (o.abc) abc_rows = evaluate_abc(o, abc_sets, methods, notes, warnings);
 
   const double total_seconds = seconds_since(start);
 
@@ -1150,8 +1259,9 @@ int main(int argc, char** argv)
           "method there falls to a mean F1 of about 0.2-0.34 on the noisy ones.\n\n"
        << "| set | method | models | P/R/F1 @1s | P/R/F1 @2s | P/R/F1 @4s | mean dist (s) | time (s) | published "
           "P/R/F1 |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const std::string& set : abc_sets)
+    for (const Abc_variant& variant : abc_sets)
       for (const Method& m : methods) {
+        const std::string set = variant.name;
         std::vector<const Row*> sel;
         for (const Row& r : abc_rows)
           if (r.set == "abc_" + set && r.method == m.key) sel.push_back(&r);
@@ -1176,7 +1286,7 @@ int main(int argc, char** argv)
              << fixed(mean([&](const Row& r) { return r.curve.recall[k]; })) << "/"
              << fixed(mean([&](const Row& r) { return r.curve.f1[k]; })) << " | ";
         md << fixed(mean([](const Row& r) { return r.curve.mean_distance; })) << " | " << fixed(seconds, 1) << " | "
-           << (set == "clean" ? "PCEDNet 0.75/0.66/0.67" : "F1 0.2-0.34") << " |\n";
+           << (set == "clean" ? "PCEDNet 0.75/0.66/0.67" : set == "noise_0.04" ? "F1 0.2-0.34" : "-") << " |\n";
       }
   }
   if (!notes.str().empty()) md << "\n## Notes\n\n" << notes.str();

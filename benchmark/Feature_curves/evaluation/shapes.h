@@ -496,40 +496,46 @@ inline Shape parallel_ridges(std::size_t n = 50000, unsigned seed = 3, double ri
 
   \throws std::runtime_error if the file cannot be read as a triangle mesh.
 */
-inline Shape fandisk(const std::string& off_file, std::size_t n = 60000, unsigned seed = 4,
-                     double crease_degrees = 30, double ignored_degrees = 10)
-{
-  typedef CGAL::Surface_mesh<Point_3> Mesh;
-  typedef Mesh::Vertex_index Vertex;
-  typedef Mesh::Halfedge_index Halfedge;
-  typedef Mesh::Face_index Face;
+namespace internal {
 
+typedef CGAL::Surface_mesh<Point_3> Mesh;
+
+// The triangle mesh of `off_file`, outward oriented when it is closed, and
+// the unit normal of each face (zero for a degenerate face).
+inline Mesh read_oriented_mesh(const std::string& off_file, std::map<Mesh::Face_index, Vector_3>& face_normal)
+{
   Mesh mesh;
   if (!CGAL::IO::read_polygon_mesh(off_file, mesh) || mesh.is_empty() || !CGAL::is_triangle_mesh(mesh))
     throw std::runtime_error("cannot read the triangle mesh " + off_file +
                              " (run scripts/setup.sh to unpack the models)");
   if (CGAL::is_closed(mesh) && !CGAL::Polygon_mesh_processing::is_outward_oriented(mesh))
     CGAL::Polygon_mesh_processing::reverse_face_orientations(mesh);
-
-  std::vector<Face> faces(mesh.faces().begin(), mesh.faces().end());
-  std::map<Face, Vector_3> face_normal;
-  std::vector<double> cumulative_area;
-  double total = 0;
-  for (Face f : faces) {
-    const Halfedge h = mesh.halfedge(f);
+  for (Mesh::Face_index f : mesh.faces()) {
+    const Mesh::Halfedge_index h = mesh.halfedge(f);
     const Point_3 &p = mesh.point(mesh.source(h)), &q = mesh.point(mesh.target(h)),
                   &r = mesh.point(mesh.target(mesh.next(h)));
     const Vector_3 c = CGAL::cross_product(q - p, r - p);
-    const double twice_area = internal::norm(c);
+    const double twice_area = norm(c);
     face_normal[f] = twice_area > 0 ? c / twice_area : Vector_3(0, 0, 0);
-    total += 0.5 * twice_area;
+  }
+  return mesh;
+}
+
+// n points uniform over the area of `mesh` (a face chosen with probability
+// proportional to its area, then a uniform point in it), with their face's normal.
+inline void sample_uniformly(const Mesh& mesh, const std::map<Mesh::Face_index, Vector_3>& face_normal,
+                             std::size_t n, unsigned seed, Shape& shape)
+{
+  std::vector<Mesh::Face_index> faces(mesh.faces().begin(), mesh.faces().end());
+  std::vector<double> cumulative_area;
+  double total = 0;
+  for (Mesh::Face_index f : faces) {
+    const Mesh::Halfedge_index h = mesh.halfedge(f);
+    const Point_3 &p = mesh.point(mesh.source(h)), &q = mesh.point(mesh.target(h)),
+                  &r = mesh.point(mesh.target(mesh.next(h)));
+    total += 0.5 * norm(CGAL::cross_product(q - p, r - p));
     cumulative_area.push_back(total);
   }
-
-  Shape shape;
-  shape.name = "fandisk";
-  std::ostringstream d;
-
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   shape.points.reserve(n);
@@ -541,14 +547,100 @@ inline Shape fandisk(const std::string& off_file, std::size_t n = 60000, unsigne
     const std::size_t k = std::min<std::size_t>(
       faces.size() - 1,
       std::size_t(std::upper_bound(cumulative_area.begin(), cumulative_area.end(), pick) - cumulative_area.begin()));
-    const Face f = faces[k];
-    if (face_normal[f] == Vector_3(0, 0, 0)) continue;
-    const Halfedge h = mesh.halfedge(f);
+    const Mesh::Face_index f = faces[k];
+    if (face_normal.at(f) == Vector_3(0, 0, 0)) continue;
+    const Mesh::Halfedge_index h = mesh.halfedge(f);
     const Point_3 &p = mesh.point(mesh.source(h)), &q = mesh.point(mesh.target(h)),
                   &r = mesh.point(mesh.target(mesh.next(h)));
     const double root = std::sqrt(s1);
     shape.points.push_back(p + root * (1 - s2) * (q - p) + root * s2 * (r - p));
-    shape.normals.push_back(face_normal[f]);
+    shape.normals.push_back(face_normal.at(f));
+  }
+}
+
+// The mesh cut by the planes a . x = c0 + j h (a unit), as a scanner sweeps
+// it: on each face, the segment where a plane crosses it, with points every
+// `step` along it from a random start.  Returns the number of points.
+inline std::size_t sample_scan_lines(const Mesh& mesh, const std::map<Mesh::Face_index, Vector_3>& face_normal,
+                                     const Vector_3& a, double h, double step, unsigned seed, Shape* shape)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::size_t count = 0;
+  for (Mesh::Face_index f : mesh.faces()) {
+    if (face_normal.at(f) == Vector_3(0, 0, 0)) continue;
+    const Mesh::Halfedge_index e = mesh.halfedge(f);
+    const Point_3 v[3] = {mesh.point(mesh.source(e)), mesh.point(mesh.target(e)),
+                          mesh.point(mesh.target(mesh.next(e)))};
+    double height[3], low = HUGE_VAL, high = -HUGE_VAL;
+    for (int i = 0; i < 3; ++i) {
+      height[i] = (v[i] - CGAL::ORIGIN) * a;
+      low = std::min(low, height[i]);
+      high = std::max(high, height[i]);
+    }
+    for (double c = std::ceil(low / h) * h; c < high; c += h) {
+      Point_3 ends[2];
+      int found = 0;
+      for (int i = 0; i < 3 && found < 2; ++i) {
+        const int j = (i + 1) % 3;
+        if ((height[i] - c) * (height[j] - c) > 0 || height[i] == height[j]) continue;
+        const double t = (c - height[i]) / (height[j] - height[i]);
+        ends[found++] = v[i] + t * (v[j] - v[i]);
+      }
+      if (found < 2) continue;
+      const Vector_3 along = ends[1] - ends[0];
+      const double length = norm(along);
+      for (double s = uniform(rng) * step; s < length; s += step, ++count)
+        if (shape) {
+          shape->points.push_back(ends[0] + (s / length) * along);
+          shape->normals.push_back(face_normal.at(f));
+        }
+    }
+  }
+  return count;
+}
+
+} // namespace internal
+
+/// How the triangle mesh of `fandisk()` is sampled.
+enum class Mesh_sampling
+{
+  UNIFORM,   ///< uniformly over the area
+  SCAN_LINES ///< along parallel lines three times farther apart than the points along them
+};
+
+inline Shape fandisk(const std::string& off_file, std::size_t n = 60000, unsigned seed = 4,
+                     Mesh_sampling sampling = Mesh_sampling::UNIFORM, double crease_degrees = 30,
+                     double ignored_degrees = 10)
+{
+  typedef internal::Mesh Mesh;
+  typedef Mesh::Vertex_index Vertex;
+  typedef Mesh::Halfedge_index Halfedge;
+
+  std::map<Mesh::Face_index, Vector_3> face_normal;
+  const Mesh mesh = internal::read_oriented_mesh(off_file, face_normal);
+  Shape shape;
+  shape.name = sampling == Mesh_sampling::UNIFORM ? "fandisk" : "scanned_fandisk";
+  std::ostringstream d;
+  if (sampling == Mesh_sampling::UNIFORM) {
+    internal::sample_uniformly(mesh, face_normal, n, seed, shape);
+  } else {
+    // Lines 3 steps apart, oblique to every crease of the model; the step
+    // is chosen for about n points.
+    const Vector_3 a = internal::unit(Vector_3(1.0, 0.37, 0.21));
+    double area = 0;
+    for (Mesh::Face_index f : mesh.faces()) {
+      const Halfedge h = mesh.halfedge(f);
+      area += 0.5 * internal::norm(CGAL::cross_product(mesh.point(mesh.target(h)) - mesh.point(mesh.source(h)),
+                                                      mesh.point(mesh.target(mesh.next(h))) - mesh.point(mesh.source(h))));
+    }
+    double step = std::sqrt(area / (3.0 * double(n)));
+    for (int round = 0; round < 3; ++round) {
+      const std::size_t count = internal::sample_scan_lines(mesh, face_normal, a, 3 * step, step, seed, nullptr);
+      step *= std::sqrt(double(count) / double(n));
+    }
+    internal::sample_scan_lines(mesh, face_normal, a, 3 * step, step, seed, &shape);
+    d << "scan lines 3 x " << step << " apart, ";
   }
 
   // Crease edges and their types, keyed by a halfedge of each.
@@ -580,7 +672,7 @@ inline Shape fandisk(const std::string& off_file, std::size_t n = 60000, unsigne
   };
   for (const auto& vo : outgoing)
     if (vo.second.size() >= 3) shape.truth.junctions.push_back(mesh.point(vo.first));
-  d << "fandisk.off (" << mesh.number_of_faces() << " triangles), uniform on the area; creases: dihedral > "
+  d << "fandisk.off (" << mesh.number_of_faces() << " triangles), " << (sampling == Mesh_sampling::UNIFORM ? "uniform on the area" : "scanned") << "; creases: dihedral > "
     << crease_degrees << " deg (" << crease.size() << " edges); " << shape.ignored.size() << " edges of "
     << ignored_degrees << "-" << crease_degrees << " deg ignored";
   shape.description = d.str();
