@@ -91,15 +91,20 @@ class PrincipalCurvatures:
     d_max, d_min : (N, 3) float64, their unit principal directions.
     normals : (N, 3) float64, the unit normals, consistently oriented.
     valid : (N,) bool, whether the fit succeeded (False: zero curvatures).
+    local_scale : (N,) float64, the spacing of the cloud around each point
+        over its average spacing: omega, delta and the thresholds of the
+        later phases are scaled by it (1 where not given).
     interrupted : bool, the callback stopped the computation (the arrays are then empty).
     """
 
-    def __init__(self, curvatures, d_max, d_min, normals, valid, interrupted=False):
+    def __init__(self, curvatures, d_max, d_min, normals, valid, local_scale=None, interrupted=False):
         self.curvatures = _rows(curvatures, 2)
         self.d_max = _rows(d_max)
         self.d_min = _rows(d_min)
         self.normals = _rows(normals)
         self.valid = np.asarray(valid, dtype=bool).reshape(-1)
+        self.local_scale = (np.ones(len(self.valid)) if local_scale is None
+                            else np.asarray(local_scale, dtype=np.float64).reshape(-1))
         self.interrupted = bool(interrupted)
 
     @property
@@ -129,8 +134,8 @@ class PointResults(PrincipalCurvatures):
     features : (N,) uint8, FeatureType of each point after phase 2 (the linearity test).
     """
 
-    def __init__(self, curvatures, d_max, d_min, normals, valid, candidates, features):
-        super().__init__(curvatures, d_max, d_min, normals, valid)
+    def __init__(self, curvatures, d_max, d_min, normals, valid, local_scale, candidates, features):
+        super().__init__(curvatures, d_max, d_min, normals, valid, local_scale)
         self.candidates = np.asarray(candidates, dtype=np.uint8).reshape(-1)
         self.features = np.asarray(features, dtype=np.uint8).reshape(-1)
 

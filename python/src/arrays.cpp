@@ -131,13 +131,14 @@ Point_outputs::Point_outputs(std::size_t n, bool wanted)
   d_min = py::array_t<double>({rows, py::ssize_t(3)});
   normals = py::array_t<double>({rows, py::ssize_t(3)});
   valid = py::array_t<bool>(rows);
+  local_scale = py::array_t<double>(rows);
   candidates = py::array_t<std::uint8_t>(rows);
   features = py::array_t<std::uint8_t>(rows);
-  for (py::array* a : std::initializer_list<py::array*>{&curvatures, &d_max, &d_min, &normals, &valid, &candidates,
-                                                        &features})
+  for (py::array* a : std::initializer_list<py::array*>{&curvatures, &d_max, &d_min, &normals, &valid,
+                                                        &local_scale, &candidates, &features})
     std::memset(a->mutable_data(), 0, std::size_t(a->nbytes()));
   maps.curvatures = {curvatures.mutable_data(), d_max.mutable_data(), d_min.mutable_data(), normals.mutable_data(),
-                     valid.mutable_data()};
+                     valid.mutable_data(), local_scale.mutable_data()};
   maps.candidates.labels = candidates.mutable_data();
   maps.features.labels = features.mutable_data();
 }
@@ -150,6 +151,7 @@ py::dict Point_outputs::curvature_arrays() const
   p["d_min"] = d_min;
   p["normals"] = normals;
   p["valid"] = valid;
+  p["local_scale"] = local_scale;
   return p;
 }
 

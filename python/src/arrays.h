@@ -57,6 +57,7 @@ struct Point_outputs
 {
   py::array_t<double> curvatures, d_max, d_min, normals;
   py::array_t<bool> valid;
+  py::array_t<double> local_scale;
   py::array_t<std::uint8_t> candidates, features;
   Point_maps maps;
 

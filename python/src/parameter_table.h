@@ -159,7 +159,8 @@ inline auto make_named_parameters(const Parameters& p, const std::function<bool(
   X(maximum_gap_length, REAL, "the longest gap bridged between curve ends")                                    \
   X(gap_cone_angle, REAL, "xi, in degrees: half-angle of the cone in which a curve end looks for what it joins") \
   X(join_t_junctions, BOOLEAN, "whether curve ends are joined to the inside of other curves")                  \
-  X(minimum_curve_length, REAL, "curves shorter than this that touch no other curve are dropped")
+  X(minimum_curve_length, REAL, "curves shorter than this that touch no other curve are dropped")             \
+  X(local_scale, BOOLEAN, "whether omega, delta and the thresholds follow each point's local spacing")
 
 /// The C++ type of a field of kind K.
 template <Kind K>

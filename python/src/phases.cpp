@@ -25,9 +25,11 @@ std::vector<Curvatures> curvatures_from_python(const py::object& c, std::size_t 
   const Rows d_min = double_rows(c.attr("d_min"), "d_min");
   const Rows normals = double_rows(c.attr("normals"), "normals");
   const auto valid = py::array_t<bool, py::array::c_style | py::array::forcecast>::ensure(c.attr("valid"));
+  const auto scale = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(c.attr("local_scale"));
   const std::size_t n = std::size_t(k.shape(0));
   if (!valid || valid.ndim() != 1 || std::size_t(valid.shape(0)) != n || std::size_t(d_max.shape(0)) != n ||
-      std::size_t(d_min.shape(0)) != n || std::size_t(normals.shape(0)) != n)
+      std::size_t(d_min.shape(0)) != n || std::size_t(normals.shape(0)) != n || !scale || scale.ndim() != 1 ||
+      std::size_t(scale.shape(0)) != n)
     throw py::value_error("the arrays of the curvatures must have one row per point each");
   if (expected != std::size_t(-1) && n != expected)
     throw py::value_error("the curvatures have " + std::to_string(n) + " rows for " + std::to_string(expected) +
@@ -42,6 +44,7 @@ std::vector<Curvatures> curvatures_from_python(const py::object& c, std::size_t 
     x.d_min = Vector_3(b[0], b[1], b[2]);
     x.normal = Vector_3(m[0], m[1], m[2]);
     x.valid = valid.data()[i];
+    x.local_scale = scale.data()[i];
   }
   return out;
 }

@@ -89,6 +89,7 @@ struct Curvature_columns
   double* d_min = nullptr;      // (N, 3)
   double* normals = nullptr;    // (N, 3)
   bool* valid = nullptr;        // (N,)
+  double* local_scale = nullptr; // (N,): the local spacing over the average spacing
   friend void put(const Curvature_columns& m, std::size_t i, const Curvatures& c)
   {
     if (m.curvatures == nullptr) return;
@@ -100,6 +101,7 @@ struct Curvature_columns
       m.normals[3 * i + a] = c.normal[a];
     }
     m.valid[i] = c.valid;
+    m.local_scale[i] = c.local_scale;
   }
 };
 

@@ -106,7 +106,7 @@ def test_the_fields_are_those_of_the_cpp_struct():
     assert names == ["average_spacing", "noise", "scale_neighbors", "number_of_neighbors", "degree_fitting",
                      "degree_monge", "neighbor_radius", "ridge_threshold", "valley_threshold", "correlation_radius",
                      "ellipsoid_ratio", "correlation_threshold", "maximum_gap_length", "gap_cone_angle",
-                     "join_t_junctions", "minimum_curve_length"]
+                     "join_t_junctions", "minimum_curve_length", "local_scale"]
     # A default-constructed struct: no phase takes it.
     empty = fc.DetectionParameters()
     assert empty.number_of_neighbors == 0 and empty.neighbor_radius == 0.0 and empty.join_t_junctions is True

@@ -5,11 +5,13 @@
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
 
 #include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/Sheet_split.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
 
 #include "analytic_surfaces.h"
 
 #include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/compute_average_spacing.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
@@ -687,6 +689,106 @@ TEST(ComputePrincipalCurvatures, NormalMapKeepsTheFitsOnTheirSideOfAThinWall)
   std::cout << "thin wall: max |k| = " << worst_curvature(c) << " with its normals, " << across
             << " without" << std::endl;
   EXPECT_LE(worst_curvature(c), 1e-8);
+}
+
+// A plane sampled twice as densely on one side of x = 0 as on the other:
+// each point's local scale is the spacing of its own side over the average
+// spacing of the cloud (each side's spacing measured on that side alone by
+// CGAL::compute_average_spacing), within 10%, away from the seam; with a
+// given neighbor_radius it is 1 everywhere.
+TEST(ComputePrincipalCurvatures, LocalScaleFollowsTheDensity)
+{
+  const double h = 0.01;
+  const Surface_sample dense = sample_height_field(Plane{}, 0.5, 0.5, h, 0.8, 0.0, 3);
+  const Surface_sample sparse = sample_height_field(Plane{}, 0.5, 0.5, 2 * h, 0.8, 0.0, 4);
+  std::vector<Point_3> left, right;
+  for (const Point_3& p : dense.points)
+    if (p.x() < 0) left.push_back(p);
+  for (const Point_3& p : sparse.points)
+    if (p.x() >= 0) right.push_back(p);
+  std::vector<Point_3> points = left;
+  points.insert(points.end(), right.begin(), right.end());
+  const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(points, 6);
+  const double s_left = CGAL::compute_average_spacing<CGAL::Sequential_tag>(left, 6);
+  const double s_right = CGAL::compute_average_spacing<CGAL::Sequential_tag>(right, 6);
+  const auto c = FC::compute_principal_curvatures<CGAL::Sequential_tag>(points);
+  ASSERT_EQ(c.size(), points.size());
+  std::vector<double> on_left, on_right;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double x = points[i].x(), y = points[i].y();
+    if (std::abs(y) > 0.4 || std::abs(x) > 0.4 || std::abs(x) < 0.1) continue; // away from seam and border
+    (x < 0 ? on_left : on_right).push_back(c[i].local_scale);
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  ASSERT_GT(on_left.size(), 100u);
+  ASSERT_GT(on_right.size(), 100u);
+  std::cout << "local scale: left " << median(on_left) << " (expected " << s_left / s << "), right "
+            << median(on_right) << " (expected " << s_right / s << ")" << std::endl;
+  EXPECT_NEAR(median(on_left), s_left / s, 0.1 * s_left / s);
+  EXPECT_NEAR(median(on_right), s_right / s, 0.1 * s_right / s);
+  for (double v : on_left) EXPECT_NEAR(v, s_left / s, 0.25 * s_left / s);
+  for (double v : on_right) EXPECT_NEAR(v, s_right / s, 0.25 * s_right / s);
+
+  const auto fixed = FC::compute_principal_curvatures<CGAL::Sequential_tag>(points, CGAL::parameters::neighbor_radius(5 * h));
+  for (const Curvatures& f : fixed) EXPECT_EQ(f.local_scale, 1.0);
+}
+
+// The same wall two average spacings thick, without normals: the rows are
+// split at the gap between the sheets, so that every fit is of one plane.
+TEST(ComputePrincipalCurvatures, WithoutNormalsTheFitsKeepToTheirSheet)
+{
+  const Surface_sample bottom = sample_height_field(Plane{}, 1.0, 1.0, 0.05, 0.8, 0.0, 17);
+  const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(bottom.points, 6);
+  const Surface_sample top = sample_height_field(Plane{0, 0, 2 * s}, 1.0, 1.0, 0.05, 0.8, 0.0, 18);
+  std::vector<Point_3> points = bottom.points;
+  points.insert(points.end(), top.points.begin(), top.points.end());
+  const auto c = FC::compute_principal_curvatures<CGAL::Sequential_tag>(points);
+  ASSERT_EQ(c.size(), points.size());
+  double worst = 0, worst_normal = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    ASSERT_TRUE(c[i].valid) << "point " << i;
+    worst = std::max({worst, std::abs(c[i].k_max), std::abs(c[i].k_min)});
+    worst_normal = std::max(worst_normal, 1 - std::abs(c[i].normal.z()));
+  }
+  std::cout << "wall of 2 s without normals: max |k| = " << worst << ", max 1 - |n.z| = " << worst_normal << std::endl;
+  EXPECT_LE(worst, 1e-8);
+  EXPECT_LE(worst_normal, 1e-12);
+}
+
+// A crease is one sheet: its other face rises from the crease with no gap,
+// so no row near the crease of two half-planes meeting at 90 degrees (nor at
+// 150, a gentle one) is split, and the fit at the crease bends.
+TEST(SheetSplit, TheFacesOfACreaseAreOneSheet)
+{
+  for (double opening_degrees : {90.0, 150.0}) {
+    const double half = 0.5 * opening_degrees * 3.14159265358979323846 / 180;
+    // Two half-planes through the y axis, at +-half from the vertical: z = |x| / tan(half).
+    struct Wedge
+    {
+      double slope;
+      double z(double x, double) const { return std::abs(x) * slope; }
+      double dz_dx(double x, double) const { return x < 0 ? -slope : slope; }
+      double dz_dy(double, double) const { return 0; }
+    };
+    const Surface_sample w = sample_height_field(Wedge{1 / std::tan(half)}, 0.6, 0.6, 0.05, 0.8, 0.0, 5);
+    const FC::internal::Kd_tree tree(w.points);
+    std::vector<FC::internal::Kd_tree::Neighbor> scratch;
+    std::vector<std::uint32_t> row, kept;
+    std::size_t split = 0, near = 0;
+    for (std::size_t i = 0; i < w.points.size(); ++i) {
+      const Point_3& p = w.points[i];
+      if (std::abs(p.x()) > 0.3 || std::abs(p.y()) > 0.4) continue;
+      ++near;
+      tree.nearest({p.x(), p.y(), p.z()}, 24, scratch, row);
+      std::iter_swap(row.begin(), std::find(row.begin(), row.end(), std::uint32_t(i))); // the point first
+      split += FC::internal::split_sheets(w.points, row.data(), row.size(), kept);
+    }
+    EXPECT_GT(near, 100u);
+    EXPECT_EQ(split, 0u) << opening_degrees << " degrees: " << split << " of " << near << " rows split";
+  }
 }
 
 // ---------------------------------------------------------------------------

@@ -72,6 +72,28 @@ TEST(SelectFeatureCandidates, ThresholdsSelectTheRightPoints)
   EXPECT_TRUE(FC::select_feature_candidates(std::vector<Curvatures>(), 0.5, -0.5).empty());
 }
 
+// With resolved parameters, each point's thresholds are divided by its
+// local scale: where the cloud is twice as sparse, omega is twice as long and
+// a crease of half the curvature passes.  The positional thresholds are the
+// same everywhere.
+TEST(SelectFeatureCandidates, ResolvedThresholdsFollowTheLocalScale)
+{
+  FC::Detection_parameters p;
+  p.ridge_threshold = 0.5;
+  p.valley_threshold = -0.5;
+  std::vector<Curvatures> curvatures = {make(0.3, 0.0), make(0.3, 0.0), make(0.0, -0.3), make(0.0, -0.3)};
+  curvatures[1].local_scale = 2.0; // 0.3 * 2 > 0.5
+  curvatures[3].local_scale = 1.5; // -0.3 * 1.5 = -0.45, not below -0.5
+  const std::vector<Type> labels = FC::select_feature_candidates(curvatures, p);
+  EXPECT_EQ(int(labels[0]), int(Type::NONE));
+  EXPECT_EQ(int(labels[1]), int(Type::RIDGE));
+  EXPECT_EQ(int(labels[2]), int(Type::NONE));
+  EXPECT_EQ(int(labels[3]), int(Type::NONE));
+  curvatures[3].local_scale = 2.0;
+  EXPECT_EQ(int(FC::select_feature_candidates(curvatures, p)[3]), int(Type::VALLEY));
+  for (Type t : FC::select_feature_candidates(curvatures, 0.5, -0.5)) EXPECT_EQ(int(t), int(Type::NONE));
+}
+
 // The cases repeated over several blocks of the parallel loop.
 TEST(SelectFeatureCandidates, ParallelTagLabelsEveryBlockAlike)
 {

@@ -6,6 +6,7 @@
 #include <CGAL/Feature_curves/Principal_curvatures.h>
 #include <CGAL/Feature_curves/internal/Point_grid.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -37,13 +38,14 @@ public:
   static constexpr std::size_t minimum_neighborhood_size = 5;
 
   /// The candidates `members` (indices into `points`, all of one type) and the
-  /// parameters of phase 2; `points` and `curvatures` must outlive the set.
+  /// parameters of phase 2 at the average spacing; `points` and
+  /// `curvatures` must outlive the set.
   Candidate_set(const std::vector<Point_3>& points,
                 const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
                 std::vector<std::uint32_t> members, FT correlation_radius, FT ellipsoid_ratio,
                 FT correlation_threshold, FT neighbor_radius)
     : m_points(points), m_curvatures(curvatures),
-      m_grid(points, std::move(members), correlation_radius),
+      m_grid(points, members, correlation_radius * largest_scale(curvatures, members)),
       m_radius(correlation_radius), m_ratio(ellipsoid_ratio), m_threshold(correlation_threshold),
       m_neighbor_radius(neighbor_radius)
   {}
@@ -61,12 +63,24 @@ public:
   /// The candidates of this set.
   const std::vector<std::uint32_t>& members() const { return m_grid.members(); }
 
-  FT correlation_radius() const { return m_radius; }      ///< delta
+  FT correlation_radius() const { return m_radius; }      ///< delta at the average spacing
   FT ellipsoid_ratio() const { return m_ratio; }          ///< c
   FT correlation_threshold() const { return m_threshold; } ///< sigma_min
-  FT neighbor_radius() const { return m_neighbor_radius; } ///< omega
+  FT neighbor_radius() const { return m_neighbor_radius; } ///< omega at the average spacing
+  /// delta at candidate `i`, at its local scale (`Principal_curvatures::local_scale`).
+  FT correlation_radius(std::size_t i) const { return m_radius * m_curvatures[i].local_scale; }
+  /// omega at candidate `i`, at its local scale.
+  FT neighbor_radius(std::size_t i) const { return m_neighbor_radius * m_curvatures[i].local_scale; }
 
 private:
+  static FT largest_scale(const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                          const std::vector<std::uint32_t>& members)
+  {
+    FT largest = FT(1);
+    for (std::uint32_t i : members) largest = (std::max)(largest, curvatures[i].local_scale);
+    return largest;
+  }
+
   const std::vector<Point_3>& m_points;
   const std::vector<Principal_curvatures<GeomTraits>>& m_curvatures;
   internal::Point_grid<GeomTraits> m_grid;

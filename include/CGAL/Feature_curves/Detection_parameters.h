@@ -52,6 +52,13 @@ struct Detection_parameters
   bool join_t_junctions = true;    ///< whether ends join the inside of other curves
   double minimum_curve_length = 0; ///< isolated curves shorter than this are dropped
   /// @}
+
+  /// Whether phase 1 measures each point's local scale
+  /// (`Principal_curvatures::local_scale`), which then scales omega, delta
+  /// and the curvature thresholds at the point: the values above are those
+  /// at the average spacing.  `false` when `neighbor_radius` was given: the
+  /// lengths are then the same everywhere.
+  bool local_scale = true;
 };
 
 } // namespace Feature_curves

@@ -51,12 +51,12 @@ public:
   {
     typedef typename CandidateSet::FT FT;
     const auto& p = candidates.point(i);
-    const double delta = CGAL::to_double(candidates.correlation_radius());
+    const double delta = CGAL::to_double(candidates.correlation_radius(i));
     const double threshold = CGAL::to_double(candidates.correlation_threshold());
 
     thread_local std::vector<std::pair<double, std::size_t>> by_distance;
     by_distance.clear();
-    candidates.for_each_in_ball(p, candidates.correlation_radius(), [&](std::size_t j) {
+    candidates.for_each_in_ball(p, candidates.correlation_radius(i), [&](std::size_t j) {
       by_distance.emplace_back(CGAL::to_double((candidates.point(j) - p).squared_length()), j);
     });
     std::sort(by_distance.begin(), by_distance.end());

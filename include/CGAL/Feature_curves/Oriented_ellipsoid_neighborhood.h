@@ -30,12 +30,12 @@ public:
     typedef typename CandidateSet::FT FT;
     const auto& p = candidates.point(i);
     const auto t = candidates.curvatures(i).feature_direction();
-    const double delta = CGAL::to_double(candidates.correlation_radius());
+    const double delta = CGAL::to_double(candidates.correlation_radius(i));
     const double c = CGAL::to_double(candidates.ellipsoid_ratio());
     const double along2 = delta * delta, across2 = c * c * delta * delta;
 
     Linearity_accumulator<typename CandidateSet::Geom_traits> spread(p);
-    candidates.for_each_in_ball(p, candidates.correlation_radius(), [&](std::size_t j) {
+    candidates.for_each_in_ball(p, candidates.correlation_radius(i), [&](std::size_t j) {
       const auto d = candidates.point(j) - p;
       const double a = CGAL::to_double(d * t);
       const double r2 = CGAL::to_double(d.squared_length()) - a * a;

@@ -141,8 +141,9 @@ compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::para
   internal::check_enough_points(input.points().size(), parameters.degree_fitting);
   internal::Progress progress(internal::callback_of(np));
   std::vector<Principal_curvatures<GT>> curvatures;
-  if (!internal::estimate_curvatures<ConcurrencyTag>(input.points(), adaptive, input.normals(), progress, 0.0, 1.0,
-                                                      parameters, curvatures))
+  if (!internal::estimate_curvatures<ConcurrencyTag>(
+        input.points(), adaptive, input.normals(), progress, 0.0, 1.0, parameters,
+        [&](Detection_parameters& p) { internal::resolve_lengths(np, p); }, curvatures))
     return {};
   return internal::on_input_points(curvatures, input.input);
 }

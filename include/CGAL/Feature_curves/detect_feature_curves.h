@@ -278,10 +278,10 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   std::vector<Feature_type> candidates;
   {
     internal::Phase_timer timer(stats.phase_seconds[0]);
-    if (!internal::estimate_curvatures<ConcurrencyTag>(pts, adaptive, input.normals(), progress, 0.0, 0.9,
-                                                        parameters, curvatures))
+    if (!internal::estimate_curvatures<ConcurrencyTag>(
+          pts, adaptive, input.normals(), progress, 0.0, 0.9, parameters,
+          [&](Detection_parameters& p) { internal::resolve_lengths(np, p); }, curvatures))
       return interrupted();
-    internal::resolve_lengths(np, parameters);
     candidates = select_feature_candidates<ConcurrencyTag>(curvatures, parameters);
     for (Feature_type t : candidates) stats.candidates += t != Feature_type::NONE;
   }

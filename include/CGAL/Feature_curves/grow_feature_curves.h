@@ -48,20 +48,25 @@ public:
   // A curve stops rather than turn by more than this in one step.
   static constexpr double turn_cosine = 0.7071067811865476;      // cos 45 degrees
 
+  // `neighbor_radius`: omega at the average spacing.
   Curve_grower(const std::vector<Point_3>& points,
                const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
                const std::vector<Feature_type>& features, double neighbor_radius)
-    : m_points(points), m_curvatures(curvatures), m_features(features), m_radius(neighbor_radius),
+    : m_points(points), m_curvatures(curvatures), m_features(features), m_default_radius(neighbor_radius),
       m_stamp(points.size(), 0)
   {}
 
-  void grow(Feature_type type, Feature_curve_network<GeomTraits>& out)
+  // The polylines of `type` into `out`, and the omega of each of their
+  // vertices into `radii`.
+  void grow(Feature_type type, Feature_curve_network<GeomTraits>& out, std::vector<std::vector<double>>& radii)
   {
     std::vector<std::uint32_t> members;
     for (std::size_t i = 0; i < m_features.size(); ++i)
       if (m_features[i] == type) members.push_back(std::uint32_t(i));
     if (members.empty()) return;
-    const Point_grid<GeomTraits> grid(m_points, members, m_radius);
+    double largest = 0;
+    for (std::uint32_t i : members) largest = std::max(largest, omega_of(i));
+    const Point_grid<GeomTraits> grid(m_points, members, largest);
     m_grid = &grid;
 
     // The heap of the thesis, as one sort: same order, no updates needed.
@@ -76,12 +81,14 @@ public:
 
     for (std::uint32_t seed : members) {
       if (m_stamp[seed] != 0) continue;
-      std::vector<Point_3> polyline = grow_from(seed);
+      std::vector<double> vertex_radii;
+      std::vector<Point_3> polyline = grow_from(seed, vertex_radii);
       // A seed that grows by less than two steps is a stray feature point
       // beside a curve already grown, not a curve.
       if (polyline.size() >= 3) {
         out.polylines.push_back(std::move(polyline));
         out.types.push_back(type);
+        radii.push_back(std::move(vertex_radii));
       }
     }
     m_grid = nullptr;
@@ -89,24 +96,31 @@ public:
 
 private:
   Vector_3 direction(std::uint32_t i) const { return m_curvatures[i].feature_direction(); }
+  double omega_of(std::uint32_t i) const
+  {
+    return m_default_radius * CGAL::to_double(m_curvatures[i].local_scale);
+  }
 
   // Mean position and sign-aligned mean direction of the feature points within
   // omega of `center` whose direction is within the alignment angle of `axis`.
   struct Local_line
   {
     Vector_3 position_sum = Vector_3(0, 0, 0), direction_sum = Vector_3(0, 0, 0);
+    double radius_sum = 0;           // of the omegas of the aligned points
     std::size_t count = 0, open = 0; // aligned points; those not passed by an earlier curve
+    double radius() const { return radius_sum / double(count); }
   };
 
-  Local_line local_line(const Point_3& center, const Vector_3& axis, std::size_t recent = 0) const
+  Local_line local_line(const Point_3& center, const Vector_3& axis, double radius, std::size_t recent = 0) const
   {
     Local_line line;
-    m_grid->for_each_in_ball(center, m_radius, [&](std::size_t j) {
+    m_grid->for_each_in_ball(center, radius, [&](std::size_t j) {
       const Vector_3 t = direction(std::uint32_t(j));
       const double c = CGAL::to_double(t * axis);
       if (std::abs(c) < alignment_cosine) return;
       line.position_sum = line.position_sum + (m_points[j] - center);
       line.direction_sum = line.direction_sum + (c < 0 ? -t : t);
+      line.radius_sum += omega_of(std::uint32_t(j));
       ++line.count;
       if (m_stamp[j] == 0 || m_stamp[j] >= recent) ++line.open;
     });
@@ -116,11 +130,11 @@ private:
   // Marks the points that a curve vertex at `center` with direction `axis`
   // accounts for (aligned points within omega, any point within omega / 2)
   // with the time of this step.
-  void mark(const Point_3& center, const Vector_3& axis)
+  void mark(const Point_3& center, const Vector_3& axis, double radius)
   {
     ++m_clock;
-    const double half2 = 0.25 * m_radius * m_radius;
-    m_grid->for_each_in_ball(center, m_radius, [&](std::size_t j) {
+    const double half2 = 0.25 * radius * radius;
+    m_grid->for_each_in_ball(center, radius, [&](std::size_t j) {
       if (m_stamp[j] != 0) return;
       if (std::abs(CGAL::to_double(direction(std::uint32_t(j)) * axis)) >= alignment_cosine ||
           CGAL::to_double((m_points[j] - center).squared_length()) <= half2)
@@ -134,45 +148,55 @@ private:
     return l > 0 ? v / l : v;
   }
 
-  std::vector<Point_3> grow_from(std::uint32_t seed)
+  // The polyline grown from `seed`, and the omega of each vertex: the seed's,
+  // then at each step the mean omega of the aligned points found ahead.
+  std::vector<Point_3> grow_from(std::uint32_t seed, std::vector<double>& radii)
   {
     const Vector_3 t = direction(seed);
+    const double radius = omega_of(seed);
     // Start on the centre line of the band of feature points: move the seed
     // across the feature, not along it.
-    const Local_line around = local_line(m_points[seed], t);
+    const Local_line around = local_line(m_points[seed], t, radius);
     Point_3 start = m_points[seed];
     if (around.count > 0) {
       const Vector_3 offset = around.position_sum / double(around.count);
       start = start + (offset - (offset * t) * t);
     }
-    mark(start, t);
+    mark(start, t, radius);
     if (m_stamp[seed] == 0) m_stamp[seed] = m_clock;
 
-    std::vector<Point_3> backward = march(start, -t), forward = march(start, t);
+    std::vector<double> backward_radii, forward_radii;
+    std::vector<Point_3> backward = march(start, -t, radius, backward_radii),
+                         forward = march(start, t, radius, forward_radii);
     std::vector<Point_3> polyline(backward.rbegin(), backward.rend());
+    radii.assign(backward_radii.rbegin(), backward_radii.rend());
     polyline.push_back(start);
+    radii.push_back(radius);
     polyline.insert(polyline.end(), forward.begin(), forward.end());
+    radii.insert(radii.end(), forward_radii.begin(), forward_radii.end());
     return polyline;
   }
 
-  std::vector<Point_3> march(Point_3 current, Vector_3 heading)
+  std::vector<Point_3> march(Point_3 current, Vector_3 heading, double radius, std::vector<double>& radii)
   {
     std::vector<Point_3> vertices;
     const std::size_t start_clock = m_clock + 1;
     // Each step advances by at least omega / 4 over points marked at most two
     // steps before, so the march ends; this bound only guards the loop.
     for (std::size_t step = 0; step < m_points.size(); ++step) {
-      const Point_3 probe = current + m_radius * heading;
+      const Point_3 probe = current + radius * heading;
       const std::size_t recent = std::max(start_clock, m_clock > 2 ? m_clock - 2 : std::size_t(1));
-      const Local_line ahead = local_line(probe, heading, recent);
+      const Local_line ahead = local_line(probe, heading, radius, recent);
       if (ahead.open == 0) break;
       const Point_3 next = probe + ahead.position_sum / double(ahead.count);
       const Vector_3 chord = next - current;
-      if (CGAL::to_double(chord * heading) < 0.25 * m_radius) break;
+      if (CGAL::to_double(chord * heading) < 0.25 * radius) break;
       const Vector_3 new_heading = normalized(normalized(ahead.direction_sum) + normalized(chord));
       if (CGAL::to_double(new_heading * heading) < turn_cosine) break;
-      mark(next, new_heading);
+      radius = ahead.radius();
+      mark(next, new_heading, radius);
       vertices.push_back(next);
+      radii.push_back(radius);
       current = next;
       heading = new_heading;
     }
@@ -182,22 +206,27 @@ private:
   const std::vector<Point_3>& m_points;
   const std::vector<Principal_curvatures<GeomTraits>>& m_curvatures;
   const std::vector<Feature_type>& m_features;
-  double m_radius;
+  double m_default_radius;
   std::vector<std::size_t> m_stamp; // 0: not yet passed by a curve
   std::size_t m_clock = 0;
   const Point_grid<GeomTraits>* m_grid = nullptr;
 };
 
 // Places every vertex of the grown curves on the crest of the surface (see
-// Crease_locator), with the curve's direction at the vertex.  Vertices are
-// placed independently of each other, in parallel with Parallel_tag.
+// Crease_locator), with the curve's direction at the vertex and its omega
+// (`radii`, one per vertex).  Vertices are placed independently of each
+// other, in parallel with Parallel_tag.
 template <class ConcurrencyTag, class GeomTraits>
 void locate_on_crests(const std::vector<typename GeomTraits::Point_3>& points,
-                      const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double neighbor_radius,
-                      Feature_curve_network<GeomTraits>& network)
+                      const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                      const std::vector<std::vector<double>>& radii, Feature_curve_network<GeomTraits>& network)
 {
   typedef typename GeomTraits::Vector_3 Vector_3;
-  const Crease_locator<GeomTraits> locator(points, curvatures, neighbor_radius, ConcurrencyTag());
+  double largest = 0;
+  for (const auto& line : radii)
+    for (double r : line) largest = std::max(largest, r);
+  if (!(largest > 0)) return;
+  const Crease_locator<GeomTraits> locator(points, curvatures, largest, ConcurrencyTag());
   const auto original = network.polylines;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices; // (curve, vertex)
   for (std::size_t c = 0; c < original.size(); ++c)
@@ -208,11 +237,14 @@ void locate_on_crests(const std::vector<typename GeomTraits::Point_3>& points,
     const std::size_t before = i > 0 ? i - 1 : i, after = i + 1 < line.size() ? i + 1 : i;
     Vector_3 tangent = line[after] - line[before];
     const double l = std::sqrt(CGAL::to_double(tangent.squared_length()));
-    if (l > 0) network.polylines[v.first][i] = locator.locate(line[i], tangent / l, network.types[v.first]);
+    if (l > 0)
+      network.polylines[v.first][i] = locator.locate(line[i], tangent / l, network.types[v.first], radii[v.first][i]);
     return true;
   });
 }
 
+// Phase 3 on the distinct points: omega is `neighbor_radius` times each
+// point's `Principal_curvatures::local_scale`.
 template <class ConcurrencyTag = CGAL::Sequential_tag, class GeomTraits>
 Feature_curve_network<GeomTraits>
 grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
@@ -223,16 +255,18 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
   // apart (at once with Parallel_tag), each with its own marks; ridges are
   // listed first either way.
   Feature_curve_network<GeomTraits> network, valleys;
-  auto grow = [&](Feature_type type, Feature_curve_network<GeomTraits>& out) {
-    Curve_grower<GeomTraits>(points, curvatures, features, neighbor_radius).grow(type, out);
+  std::vector<std::vector<double>> radii, valley_radii;
+  auto grow = [&](Feature_type type, Feature_curve_network<GeomTraits>& out, std::vector<std::vector<double>>& r) {
+    Curve_grower<GeomTraits>(points, curvatures, features, neighbor_radius).grow(type, out, r);
   };
-  run_together<ConcurrencyTag>([&] { grow(Feature_type::RIDGE, network); },
-                               [&] { grow(Feature_type::VALLEY, valleys); });
+  run_together<ConcurrencyTag>([&] { grow(Feature_type::RIDGE, network, radii); },
+                               [&] { grow(Feature_type::VALLEY, valleys, valley_radii); });
   for (std::size_t c = 0; c < valleys.polylines.size(); ++c) {
     network.polylines.push_back(std::move(valleys.polylines[c]));
     network.types.push_back(valleys.types[c]);
+    radii.push_back(std::move(valley_radii[c]));
   }
-  locate_on_crests<ConcurrencyTag>(points, curvatures, neighbor_radius, network);
+  locate_on_crests<ConcurrencyTag>(points, curvatures, radii, network);
   network.statistics.grown_polylines = network.polylines.size();
   return network;
 }

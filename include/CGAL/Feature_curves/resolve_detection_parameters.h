@@ -24,7 +24,7 @@ void measure_scale_of(const Distinct_input<GeomTraits>& input, bool adaptive, De
 {
   Progress silent;
   Neighbor_graph<GeomTraits> graph;
-  const Same_side_rows<GeomTraits> same_side(input.normals());
+  const Same_side_rows<GeomTraits> same_side(input.points(), input.normals());
   measure_scale<ConcurrencyTag>(input.points(), adaptive, same_side, silent, graph, p);
 }
 

@@ -48,13 +48,19 @@ public:
 
   // The crest point near `vertex` for a curve of direction `tangent` (unit)
   // and type `type`.
+  // `radius`: omega at the vertex, at most the radius the locator was built with.
   Point_3 locate(const Point_3& vertex, const Vector_3& tangent, Feature_type type) const
+  {
+    return locate(vertex, tangent, type, m_radius);
+  }
+
+  Point_3 locate(const Point_3& vertex, const Vector_3& tangent, Feature_type type, double radius) const
   {
     thread_local std::vector<std::uint32_t> slab;
     slab.clear();
     Vector_3 normal_sum(0, 0, 0);
-    m_grid.for_each_in_ball(vertex, m_radius, [&](std::size_t j) {
-      if (std::abs(CGAL::to_double((m_points[j] - vertex) * tangent)) > 0.5 * m_radius) return;
+    m_grid.for_each_in_ball(vertex, radius, [&](std::size_t j) {
+      if (std::abs(CGAL::to_double((m_points[j] - vertex) * tangent)) > 0.5 * radius) return;
       slab.push_back(std::uint32_t(j));
       if (m_curvatures[j].valid) normal_sum = normal_sum + m_curvatures[j].normal;
     });
@@ -77,12 +83,12 @@ public:
 
     // Each model is judged by its mean square residual over the points it is
     // fitted to: all of them, but for the wedge (see trimmed_wedge).
-    const Profile_fit straight = fit_line(profile);
-    const Profile_fit parabola = fit_parabola(profile);
-    const Profile_fit wedge = trimmed_wedge(profile);
+    const Profile_fit straight = fit_line(profile, radius);
+    const Profile_fit parabola = fit_parabola(profile, radius);
+    const Profile_fit wedge = trimmed_wedge(profile, radius);
     // A bend must explain most of what a straight profile leaves: else the
     // profile is flat (or noise) and says nothing about where the crest is.
-    const double flat = 1e-6 * m_radius * m_radius; // RMS bend below R / 1000
+    const double flat = 1e-6 * radius * radius; // RMS bend below R / 1000
     if (!straight.ok || !(straight.mean_square() > flat)) return vertex;
     const bool parabola_bends = parabola.crest && parabola.mean_square() < 0.5 * straight.mean_square();
     const bool wedge_bends = wedge.crest && wedge.mean_square() < 0.5 * straight.mean_square();
@@ -98,7 +104,7 @@ public:
     }
     Vector_3 move = u * across + (sign * h) * up;
     const double moved = length(move);
-    if (moved > 0.5 * m_radius) move = move * (0.5 * m_radius / moved);
+    if (moved > 0.5 * radius) move = move * (0.5 * radius / moved);
     return vertex + move;
   }
 
@@ -159,24 +165,24 @@ private:
   }
 
   // h = a + b u.
-  Profile_fit fit_line(const Profile& profile) const
+  Profile_fit fit_line(const Profile& profile, double radius) const
   {
     Eigen::Vector2d c;
-    return least_squares<2>(profile, nullptr, [&](double x) { return Eigen::Vector2d(1, x / m_radius); }, c);
+    return least_squares<2>(profile, nullptr, [&](double x) { return Eigen::Vector2d(1, x / radius); }, c);
   }
 
   // h = a + b u + c u^2, with a crest when c < 0 and its apex inside the slab.
-  Profile_fit fit_parabola(const Profile& profile) const
+  Profile_fit fit_parabola(const Profile& profile, double radius) const
   {
     Eigen::Vector3d c;
     Profile_fit fit = least_squares<3>(profile, nullptr, [&](double x) {
-      const double t = x / m_radius;
+      const double t = x / radius;
       return Eigen::Vector3d(1, t, t * t);
     }, c);
     if (!fit.ok || !(c[2] < 0)) return fit;
     const double apex = -c[1] / (2 * c[2]);
     if (!(std::abs(apex) <= 0.5)) return fit;
-    fit.u = apex * m_radius;
+    fit.u = apex * radius;
     fit.h = c[0] + c[1] * apex + c[2] * apex * apex;
     fit.crest = std::isfinite(fit.u) && std::isfinite(fit.h);
     return fit;
@@ -186,11 +192,11 @@ private:
   // points `used`: the best u0 on a grid over the middle of the slab, then on
   // a finer one (only the finer one around `near` when given); with its
   // residuals at every point of `all`.
-  Profile_fit fit_wedge(const Profile& used, const Profile& all, const double* near = nullptr) const
+  Profile_fit fit_wedge(const Profile& used, const Profile& all, double radius, const double* near = nullptr) const
   {
     auto basis_at = [&](double u0) {
-      return [u0, this](double x) {
-        const double t = (x - u0) / m_radius;
+      return [u0, radius](double x) {
+        const double t = (x - u0) / radius;
         return Eigen::Vector3d(1, std::min(0.0, t), std::max(0.0, t));
       };
     };
@@ -206,7 +212,7 @@ private:
       best.h = c[0];
       best_c = c;
     };
-    const double half = 0.5 * m_radius, step = half / 10;
+    const double half = 0.5 * radius, step = half / 10;
     if (!near)
       for (int i = -10; i <= 10; ++i) evaluate(i * step);
     const double coarse = near ? *near : best.u;
@@ -228,9 +234,9 @@ private:
   // deviation of Gaussian noise), chosen again from all the points each round,
   // up to `trim_rounds` rounds.  Measured on the accuracy suite at 0.6% noise
   // (F1 at 2 spacings): fandisk 0.24 -> 0.71, the graded cylinder 0.27 -> 0.91.
-  Profile_fit trimmed_wedge(const Profile& profile) const
+  Profile_fit trimmed_wedge(const Profile& profile, double radius) const
   {
-    Profile_fit fit = fit_wedge(profile, profile);
+    Profile_fit fit = fit_wedge(profile, profile, radius);
     Profile kept;
     std::vector<double> absolute;
     for (int round = 0; fit.crest && round < trim_rounds; ++round) {
@@ -243,7 +249,7 @@ private:
       for (std::size_t i = 0; i < profile.size(); ++i)
         if (absolute[i] <= limit) kept.push_back(profile[i]);
       if (kept.size() < 8 || kept.size() == fit.used) break;
-      Profile_fit refit = fit_wedge(kept, profile, &fit.u);
+      Profile_fit refit = fit_wedge(kept, profile, radius, &fit.u);
       if (!refit.crest) break;
       fit = std::move(refit);
     }

@@ -8,11 +8,13 @@
 #include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/internal/Local_scale.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/Feature_curves/internal/Quadric_jet_fitter.h>
 #include <CGAL/Feature_curves/internal/Resolve_parameters.h>
+#include <CGAL/Feature_curves/internal/Sheet_split.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
@@ -142,34 +144,40 @@ Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std:
   return c;
 }
 
-// The neighbourhoods of the fits, kept on one side of thin walls when the
-// user gave normals: a neighbour whose normal points more than 120 degrees
-// away from the point's lies on the far side of a plate thinner than the
-// neighbourhood (a CAD part's wall a few spacings thick), and is left out.
-// A fit across both sides sees two sheets and takes their gap for noise and
-// for curvature.  A crease (faces meeting at up to 120 degrees between their
-// normals) keeps both its faces.
+// The neighbourhoods of the fits, kept on one side of thin walls: a fit
+// across both sides of a plate thinner than its neighbourhood (a CAD part's
+// wall a few spacings thick) sees two sheets, and takes their gap for noise
+// and for curvature.  With the user's normals, a neighbour whose normal
+// points more than 120 degrees away from the point's is on the far side and
+// is left out (a crease, whose faces meet at up to 120 degrees between their
+// normals, keeps both).  Without normals, the row is split where its
+// heights over the point's own sheet leave a gap (see Sheet_split.h).
 template <class GeomTraits>
 class Same_side_rows
 {
 public:
+  typedef typename GeomTraits::Point_3 Point_3;
   typedef typename GeomTraits::Vector_3 Vector_3;
 
-  // `reference`: one normal per point, or null (rows are then kept whole).
-  explicit Same_side_rows(const std::vector<Vector_3>* reference) : m_reference(reference) {}
+  // `reference`: one normal per point, or null.
+  Same_side_rows(const std::vector<Point_3>& points, const std::vector<Vector_3>* reference)
+    : m_points(points), m_reference(reference)
+  {}
 
   // The row to fit at point i from `row`, its k nearest points (itself
   // first): `row` when none of them is across a wall, otherwise those on
   // i's side, copied to `scratch`.  `k` becomes the length of the row
-  // returned.  (Searching further for k points on i's side would double the
-  // cost of phase 1 on such clouds, for fits that half a row already makes.)
+  // returned.
   const std::uint32_t* operator()(std::uint32_t i, const std::uint32_t* row, std::size_t& k,
                                   std::vector<std::uint32_t>& scratch) const
   {
-    if (m_reference == nullptr || std::all_of(row, row + k, [&](std::uint32_t j) { return same_side(i, j); }))
-      return row;
-    scratch.clear();
-    std::copy_if(row, row + k, std::back_inserter(scratch), [&](std::uint32_t j) { return same_side(i, j); });
+    if (m_reference == nullptr) {
+      if (!split_sheets(m_points, row, k, scratch)) return row;
+    } else {
+      if (std::all_of(row, row + k, [&](std::uint32_t j) { return same_side(i, j); })) return row;
+      scratch.clear();
+      std::copy_if(row, row + k, std::back_inserter(scratch), [&](std::uint32_t j) { return same_side(i, j); });
+    }
     k = scratch.size();
     return scratch.data();
   }
@@ -183,35 +191,10 @@ private:
     return dot >= 0 || 4 * dot * dot <= CGAL::to_double(a.squared_length() * b.squared_length());
   }
 
+  const std::vector<Point_3>& m_points;
   const std::vector<Vector_3>* m_reference;
 };
 
-// Fits a jet at every point to its k nearest points: from the rows of
-// `graph` when it holds k, otherwise found again and not stored (a graph of
-// k = 60 on a noisy cloud would take 240 bytes a point).  Normals are left as
-// the fits give them.
-template <class ConcurrencyTag, class GeomTraits>
-bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
-              const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
-              const Same_side_rows<GeomTraits>& same_side, Progress& progress,
-              std::vector<Principal_curvatures<GeomTraits>>& out)
-{
-  out.resize(points.size()); // every entry is written below
-  k = std::min(k, points.size());
-  auto fit = [&](std::uint32_t i, const std::uint32_t* row) {
-    thread_local std::vector<std::uint32_t> scratch;
-    std::size_t kept = k;
-    const std::uint32_t* fitted = same_side(i, row, kept, scratch);
-    // Too few left on its side for a jet: no curvature (as for collinear points).
-    out[i] = kept >= settings.points_needed() ? fit_jet_at<GeomTraits>(fitted, points, kept, settings)
-                                              : Principal_curvatures<GeomTraits>();
-  };
-  if (k > graph.k()) return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit);
-  for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end && progress.advance(); ++i) fit(std::uint32_t(i), graph.neighbors(i));
-  });
-  return !progress.interrupted();
-}
 
 // The noise of the cloud: the median RMS residual of degree-2 fits to the
 // default neighbourhoods of up to 4000 evenly spread points, each scaled for
@@ -289,50 +272,87 @@ bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, bool
   return true;
 }
 
-// The jets of every point, oriented: the fits of `fit`, the orientation
-// along the normals of `reference` or along the neighbour graph.
-template <class ConcurrencyTag, class GeomTraits>
-bool fit_oriented_jets(const std::vector<typename GeomTraits::Point_3>& points,
-                       const Neighbor_graph<GeomTraits>& graph, const Fit_settings& fit,
-                       const std::vector<typename GeomTraits::Vector_3>* reference,
-                       const Same_side_rows<GeomTraits>& same_side, Progress& progress,
-                       std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+// The jet of point i fitted to `row` (its k nearest points, itself first)
+// kept on its sheet.
+template <class GeomTraits>
+Principal_curvatures<GeomTraits> fit_point(std::uint32_t i, const std::uint32_t* row, std::size_t k,
+                                           const std::vector<typename GeomTraits::Point_3>& points,
+                                           const Fit_settings& settings, const Same_side_rows<GeomTraits>& same_side)
 {
-  if (!fit_jets<ConcurrencyTag>(points, graph, fit.number_of_neighbors, fit, same_side, progress, curvatures))
+  thread_local std::vector<std::uint32_t> scratch;
+  std::size_t kept = k;
+  const std::uint32_t* fitted = same_side(i, row, kept, scratch);
+  // Too few left on its side for a jet: no curvature (as for collinear points).
+  if (kept < settings.points_needed()) return Principal_curvatures<GeomTraits>();
+  return fit_jet_at<GeomTraits>(fitted, points, kept, settings);
+}
+
+// Fits a jet at every point to its k nearest points on its sheet: from the
+// rows of `graph` when it holds k, otherwise found again and not stored (a
+// graph of k = 60 on a noisy cloud would take 240 bytes a point).  Normals
+// are left as the fits give them.
+template <class ConcurrencyTag, class GeomTraits>
+bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points, const Neighbor_graph<GeomTraits>& graph,
+              std::size_t k, const Fit_settings& settings, const Same_side_rows<GeomTraits>& same_side,
+              Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
+{
+  out.resize(points.size()); // every entry is written below
+  k = std::min(k, points.size());
+  auto fit = [&](std::uint32_t i, const std::uint32_t* row) { out[i] = fit_point(i, row, k, points, settings, same_side); };
+  if (k > graph.k()) return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit);
+  for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end && progress.advance(); ++i) fit(std::uint32_t(i), graph.neighbors(i));
+  });
+  return !progress.interrupted();
+}
+
+// Phase 1 once the scale is measured and `p` resolved: the jets of every
+// point, each with its local scale (Local_scale.h), the
+// normals oriented along those of `reference` or along the neighbour graph.
+template <class ConcurrencyTag, class GeomTraits>
+bool fit_local_jets(const std::vector<typename GeomTraits::Point_3>& points, const Neighbor_graph<GeomTraits>& graph,
+                    const Detection_parameters& p, const std::vector<typename GeomTraits::Vector_3>* reference,
+                    Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+{
+  const Same_side_rows<GeomTraits> same_side(points, reference);
+  if (!fit_jets<ConcurrencyTag>(points, graph, p.number_of_neighbors, Fit_settings::from(p), same_side, progress,
+                                curvatures))
     return false;
+  assign_local_scale<ConcurrencyTag>(points, graph, p, curvatures);
   orient_curvatures<ConcurrencyTag>(points, graph, reference, curvatures);
   return true;
 }
 
-// Phase 1 from the named parameters: the scale measured, then the jets.
+// Phase 1 from the named parameters: the scale measured, the parameters
+// resolved from it by `resolve` (a call of resolve_lengths()), then the jets.
 // The progress covers [begin, end) of the run.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Resolve>
 bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
                          const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
-                         double begin, double end, Detection_parameters& p,
+                         double begin, double end, Detection_parameters& p, const Resolve& resolve,
                          std::vector<Principal_curvatures<GeomTraits>>& curvatures)
 {
   const std::size_t n = points.size();
   const double span = end - begin;
   progress.start_step(n, begin, begin + 0.3 * span);
-  // The curvature array (96 bytes a point, constructed by one thread) is
-  // made while the neighbour graph is built.
+  // The curvature array (constructed by one thread) is made while the
+  // neighbour graph is built.
   bool measured = false;
-  const Same_side_rows<GeomTraits> same_side(reference);
+  const Same_side_rows<GeomTraits> same_side(points, reference);
   Neighbor_graph<GeomTraits> graph;
   run_together<ConcurrencyTag>(
     [&] { measured = measure_scale<ConcurrencyTag>(points, adaptive, same_side, progress, graph, p); },
     [&] { curvatures.resize(n); });
   if (!measured) return false;
+  resolve(p);
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
-  if (!fit_oriented_jets<ConcurrencyTag>(points, graph, Fit_settings::from(p), reference, same_side, progress,
-                                         curvatures))
+  if (!fit_local_jets<ConcurrencyTag>(points, graph, p, reference, progress, curvatures))
     return false;
   return progress.report(end);
 }
 
-// Phase 1 from resolved parameters: the graph of `p.scale_neighbors`, the
-// jets of `p.number_of_neighbors`, as estimate_curvatures() makes them.
+// Phase 1 from resolved parameters: the graph of `p.scale_neighbors`, then
+// the jets, as estimate_curvatures() makes them.
 template <class ConcurrencyTag, class GeomTraits>
 bool fit_curvatures(const std::vector<typename GeomTraits::Point_3>& points, const Detection_parameters& p,
                     const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
@@ -340,13 +360,10 @@ bool fit_curvatures(const std::vector<typename GeomTraits::Point_3>& points, con
 {
   const std::size_t n = points.size();
   progress.start_step(n, 0.0, 0.3);
-  const Same_side_rows<GeomTraits> same_side(reference);
   Neighbor_graph<GeomTraits> graph;
   if (!graph.template build<ConcurrencyTag>(points, p.scale_neighbors, progress)) return false;
-  curvatures.resize(n);
   progress.start_step(n, 0.3, 0.95);
-  if (!fit_oriented_jets<ConcurrencyTag>(points, graph, Fit_settings::from(p), reference, same_side, progress,
-                                         curvatures))
+  if (!fit_local_jets<ConcurrencyTag>(points, graph, p, reference, progress, curvatures))
     return false;
   return progress.report(1.0);
 }

@@ -166,6 +166,7 @@ template <class NP>
 void resolve_lengths(const NP& np, Detection_parameters& p)
 {
   p.neighbor_radius = resolve_neighbor_radius(np, p.average_spacing, p.number_of_neighbors);
+  p.local_scale = !parameter_given(np, CGAL::internal_np::neighbor_radius);
   resolve_thresholds(np, p);
   resolve_correlation(np, p);
   resolve_chaining(np, p);
