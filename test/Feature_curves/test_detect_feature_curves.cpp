@@ -439,8 +439,9 @@ TEST(DetectFeatureCurvesOutput, MapsAreWrittenForEveryPoint)
     features += f != Feature_type::NONE;
     // Phase 2 keeps a subset of the candidates, with their types.
     inconsistent += f != Feature_type::NONE && f != c;
-    // Phase 1 labels by the thresholds on the dominant curvature.
-    const double kf = CGAL::to_double(k.feature_curvature());
+    // Phase 1 labels by the thresholds on the dominant curvature, at the
+    // point's local scale.
+    const double kf = CGAL::to_double(k.feature_curvature() * k.local_scale);
     const Feature_type expected = !k.valid                       ? Feature_type::NONE
                                   : kf > st.parameters.ridge_threshold  ? Feature_type::RIDGE
                                   : kf < st.parameters.valley_threshold ? Feature_type::VALLEY

@@ -5,11 +5,13 @@
 // Near a plate a few spacings thick, the nearest neighbours of a point on
 // one face include points of the other face.  Seen along the normal of the
 // point's own sheet, those form a second, tight layer of heights, separated
-// from the point's layer by an empty gap.  The other face of a crease does
-// not: its heights rise steadily from the crease, with no gap wider than the
-// layer itself.  So the row is cut where the sorted heights leave a gap of
-// at least `gap_factor` local spacings, and a side beyond the cut is left
-// out only when the first layer there is thinner than the gap.
+// from the point's layer by an empty gap, on a plane nearly parallel to the
+// point's.  The other face of a crease does not: its heights rise steadily
+// from the crease, with no gap wider than the layer itself, and its plane is
+// inclined.  So the row is cut where the sorted heights leave a gap of at
+// least `gap_factor` local spacings, and a side beyond the cut is left out
+// only when the first layer there is thinner than the gap, across from the
+// point's layer and parallel to it.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_SHEET_SPLIT_H
 #define CGAL_FEATURE_CURVES_INTERNAL_SHEET_SPLIT_H
 
@@ -33,15 +35,22 @@ struct Sheet_split_rules
   // border of a sheet), then again to its layer once that is found.  When
   // those points are far from a plane (one of them is on the other face, at
   // the corner of a sheet) and no split is found, the plane of the three
-  // nearest is tried.
+  // nearest is tried, with a wider gap: planes of so few points also find
+  // gaps in the curved faces of a CAD mesh, whose vertices lie in rows.
   static constexpr std::size_t plane_points = 5;
   static constexpr std::size_t fallback_plane_points = 4;
   static constexpr double flat = 0.05;
+  static constexpr double fallback_gap_factor = 1.4;
   // A gap between two layers, in local spacings (the mean distance to the
   // six nearest neighbours).
   static constexpr double gap_factor = 0.75;
   // Points beyond a gap form a sheet only if at least this many lie there.
   static constexpr std::size_t sheet_points = 3;
+  // ... and only if they lie on a plane within about 30 degrees of the
+  // point's own: the two sides of a wall are nearly parallel, the faces of a
+  // crease are not (the vertices of a CAD mesh near a crease can leave a gap
+  // in the heights too).
+  static constexpr double parallel_cosine = 0.866;
 };
 
 // The unit normal of the plane fitted to points[row[0..m)] by principal
@@ -152,6 +161,7 @@ public:
     if (!plane_normal(m_points, m_row, R::plane_points, m_normal, &flatness)) return false;
     if (!cut(kept)) {
       if (!(flatness > R::flat) || !plane_normal(m_points, m_row, R::fallback_plane_points, m_normal)) return false;
+      m_gap *= R::fallback_gap_factor;
       if (!cut(kept)) return false;
     }
     // Again over the plane of the point's own sheet.
@@ -174,10 +184,12 @@ private:
     // along the normal, are closer than the gap between them.
     const bool below = l.below_end > l.below_begin &&
                        facing(height, l.first, l.last + 1, l.below_begin, l.below_end,
-                              height[l.first].first - height[l.first - 1].first);
+                              height[l.first].first - height[l.first - 1].first) &&
+                       parallel(height, l.below_begin, l.below_end);
     const bool above = l.above_end > l.above_begin &&
                        facing(height, l.first, l.last + 1, l.above_begin, l.above_end,
-                              height[l.last + 1].first - height[l.last].first);
+                              height[l.last + 1].first - height[l.last].first) &&
+                       parallel(height, l.above_begin, l.above_end);
     if (!below && !above) return false;
     thread_local std::vector<std::uint32_t> positions;
     positions.clear();
@@ -200,6 +212,19 @@ private:
     double lateral2 = 0;
     for (int c = 0; c < 3; ++c) lateral2 += (d[c] - along * m_normal[c]) * (d[c] - along * m_normal[c]);
     return lateral2 < gap_between * gap_between;
+  }
+
+  // Whether the layer height[begin, end) lies on a plane nearly parallel to
+  // the point's own (three points in a row span no plane: they count as
+  // parallel, the other tests having found them across from the point).
+  bool parallel(const std::vector<std::pair<double, std::uint32_t>>& height, std::size_t begin, std::size_t end) const
+  {
+    thread_local std::vector<std::uint32_t> layer;
+    layer.clear();
+    for (std::size_t h = begin; h < end; ++h) layer.push_back(m_row[height[h].second]);
+    std::array<double, 3> n;
+    if (!plane_normal(m_points, layer.data(), layer.size(), n)) return true;
+    return std::abs(n[0] * m_normal[0] + n[1] * m_normal[1] + n[2] * m_normal[2]) >= Sheet_split_rules::parallel_cosine;
   }
 
   std::array<double, 3> centroid(const std::vector<std::pair<double, std::uint32_t>>& height, std::size_t begin,
