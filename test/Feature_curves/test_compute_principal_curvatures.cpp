@@ -4,7 +4,7 @@
 // degenerate and bad input, the callback, and sequential/parallel agreement.
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
 
-#include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/Point_kd_tree.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
 
 #include "analytic_surfaces.h"
@@ -277,8 +277,8 @@ TEST(NeighborSearch, KdTreeMatchesBruteForceOnPlanesOfEqualCoordinates)
     c[(axis + 2) % 3] = step(rng) / 16.0;
     points.emplace_back(c[0], c[1], c[2]);
   }
-  const FC::internal::Kd_tree tree(points);
-  std::vector<FC::internal::Kd_tree::Neighbor> scratch;
+  const FC::internal::Point_kd_tree tree(points);
+  std::vector<FC::internal::Point_kd_tree::Neighbor> scratch;
   std::vector<std::uint32_t> found;
   std::size_t mismatches = 0;
   for (std::size_t k : {1u, 7u, 24u, 60u}) {

@@ -7,7 +7,7 @@
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
-#include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/Point_kd_tree.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/for_each.h>
@@ -51,10 +51,10 @@ public:
   static bool for_each_row(const std::vector<Point_3>& points, std::size_t k, Progress& progress, const F& f)
   {
     k = std::min(k, points.size());
-    const Kd_tree tree(points, ConcurrencyTag());
+    const Point_kd_tree tree(points, ConcurrencyTag());
     CGAL::for_each<ConcurrencyTag>(tree.order(), [&](std::uint32_t i) {
       if (!progress.advance()) return false;
-      thread_local std::vector<Kd_tree::Neighbor> best;
+      thread_local std::vector<Point_kd_tree::Neighbor> best;
       thread_local std::vector<std::uint32_t> found, row;
       const Point_3& p = points[i];
       tree.nearest({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, k, best, found);

@@ -5,8 +5,8 @@
 // same neighbours as CGAL's `Orthogonal_k_neighbor_search` (exact search),
 // with ties broken by index so that the result never depends on traversal
 // order or thread; it is several times faster for the k of this package.
-#ifndef CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
-#define CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_POINT_KD_TREE_H
+#define CGAL_FEATURE_CURVES_INTERNAL_POINT_KD_TREE_H
 
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
@@ -31,7 +31,7 @@ namespace CGAL {
 namespace Feature_curves {
 namespace internal {
 
-class Kd_tree
+class Point_kd_tree
 {
 public:
   // (squared distance, index): ordered lexicographically, so ties go to the
@@ -41,7 +41,7 @@ public:
   // Built in parallel with ConcurrencyTag = Parallel_tag (the two halves of
   // a large node at once), into the same tree as sequentially.
   template <class Point_3, class ConcurrencyTag = CGAL::Sequential_tag>
-  explicit Kd_tree(const std::vector<Point_3>& points, ConcurrencyTag = ConcurrencyTag())
+  explicit Point_kd_tree(const std::vector<Point_3>& points, ConcurrencyTag = ConcurrencyTag())
   {
     const std::size_t n = points.size();
     m_coordinates.resize(n);
@@ -251,4 +251,4 @@ private:
 } // namespace Feature_curves
 } // namespace CGAL
 
-#endif // CGAL_FEATURE_CURVES_INTERNAL_KD_TREE_H
+#endif // CGAL_FEATURE_CURVES_INTERNAL_POINT_KD_TREE_H
