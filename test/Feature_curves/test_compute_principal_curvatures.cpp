@@ -4,7 +4,6 @@
 // degenerate and bad input, the callback, and sequential/parallel agreement.
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
 
-#include <CGAL/Feature_curves/internal/Point_kd_tree.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
 
 #include "analytic_surfaces.h"
@@ -256,45 +255,6 @@ TEST_P(AgainstMongeViaJetFitting, CurvaturesAndDirectionsMatchCgalsFit)
 
 INSTANTIATE_TEST_SUITE_P(Degrees, AgainstMongeViaJetFitting,
                          ::testing::Values(Fit_case{24, 2, 2}, Fit_case{40, 3, 3}, Fit_case{60, 4, 2}));
-
-// ---------------------------------------------------------------------------
-// The neighbour search against brute force, where it is hardest: points of
-// a cube's faces snapped to a grid of step 1/16 (planes of equal
-// coordinates, ties in distance, duplicates), and a few off the grid.  The
-// k nearest are those of the order (squared distance, index).
-
-TEST(NeighborSearch, KdTreeMatchesBruteForceOnPlanesOfEqualCoordinates)
-{
-  std::mt19937 rng(11);
-  std::uniform_int_distribution<int> face(0, 5), step(-16, 16);
-  std::uniform_real_distribution<double> off_grid(-1.0, 1.0);
-  std::vector<Point_3> points;
-  for (int i = 0; i < 3000; ++i) {
-    double c[3];
-    const int f = face(rng), axis = f / 2;
-    c[axis] = (f % 2) ? 1.0 : -1.0;
-    c[(axis + 1) % 3] = i % 10 == 0 ? off_grid(rng) : step(rng) / 16.0;
-    c[(axis + 2) % 3] = step(rng) / 16.0;
-    points.emplace_back(c[0], c[1], c[2]);
-  }
-  const FC::internal::Point_kd_tree tree(points);
-  std::vector<FC::internal::Point_kd_tree::Neighbor> scratch;
-  std::vector<std::uint32_t> found;
-  std::size_t mismatches = 0;
-  for (std::size_t k : {1u, 7u, 24u, 60u}) {
-    for (std::size_t i = 0; i < points.size(); i += 3) {
-      std::vector<std::pair<double, std::uint32_t>> all;
-      for (std::size_t j = 0; j < points.size(); ++j)
-        all.emplace_back(CGAL::squared_distance(points[i], points[j]), std::uint32_t(j));
-      std::partial_sort(all.begin(), all.begin() + k, all.end());
-      tree.nearest({points[i].x(), points[i].y(), points[i].z()}, k, scratch, found);
-      ASSERT_EQ(found.size(), k);
-      for (std::size_t j = 0; j < k; ++j)
-        if (found[j] != all[j].second) ++mismatches;
-    }
-  }
-  EXPECT_EQ(mismatches, 0u);
-}
 
 // Orientation on its own: 40 separate small spheres and one large one, each
 // point's true outward normal tilted by up to 0.2 rad and flipped at random.

@@ -49,10 +49,13 @@ inline void check_fit_parameters(const Detection_parameters& p)
   \ingroup PkgFeatureCurvesAlgorithms
   Phase 1: estimates the principal curvatures and directions of every point by
   fitting a jet to its `k` nearest neighbours, and orients the normals
-  consistently.  The default fitter and neighbour search are the package's own
-  (a degree-2 least-squares jet and an exact k-d tree, which give the
-  neighbours of CGAL's `Orthogonal_k_neighbor_search`); higher degrees use
-  `CGAL::Monge_via_jet_fitting`.
+  consistently.  The neighbour search and the fitter are models of
+  `NeighborSearch` and `JetFitter`, chosen by the named parameters
+  `neighbor_search` and `jet_fitter`: by default the package's own
+  (`Point_kd_tree_search`, an exact k-d tree, and `Quadric_jet_fitter`, a
+  degree-2 least-squares jet, which fits higher degrees with
+  `CGAL::Monge_via_jet_fitting`), otherwise CGAL's
+  (`Orthogonal_neighbor_search` and `Monge_jet_fitter`).
 
   \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or
   `CGAL::Parallel_if_available_tag`; all give the same values.
@@ -105,6 +108,20 @@ inline void check_fit_parameters(const Detection_parameters& p)
       \cgalParamType{an integer in [2, `degree_fitting`]}
       \cgalParamDefault{2}
     \cgalParamNEnd
+    \fcParamNBegin{neighbor_search}
+      \cgalParamDescription{the exact k-nearest-neighbour search of phase 1; every model gives the
+        same neighbours (ties go to the smaller index), so the result does not depend on it}
+      \cgalParamType{a model of `NeighborSearch`: `Point_kd_tree_search` or
+        `Orthogonal_neighbor_search` (CGAL's `Orthogonal_k_neighbor_search`)}
+      \cgalParamDefault{`Point_kd_tree_search()`}
+    \cgalParamNEnd
+    \fcParamNBegin{jet_fitter}
+      \cgalParamDescription{the jet fit of phase 1; the models agree to rounding near the origin
+        (see `Monge_jet_fitter` far from it)}
+      \cgalParamType{a model of `JetFitter`: `Quadric_jet_fitter` or `Monge_jet_fitter`
+        (CGAL's `Monge_via_jet_fitting`)}
+      \cgalParamDefault{`Quadric_jet_fitter()`}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the
         computation, which then returns an empty vector}
@@ -142,7 +159,7 @@ compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::para
   internal::Progress progress(internal::callback_of(np));
   std::vector<Principal_curvatures<GT>> curvatures;
   if (!internal::estimate_curvatures<ConcurrencyTag>(input.points(), adaptive, input.normals(), progress, 0.0, 1.0,
-                                                      parameters, curvatures))
+                                                      parameters, curvatures, internal::estimation_models_of(np)))
     return {};
   return internal::on_input_points(curvatures, input.input);
 }
@@ -182,6 +199,16 @@ compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::para
       \cgalParamDefault{the kernel of the point type of `point_map`
         (`CGAL::Kernel_traits<Point_3>::Kernel`)}
     \cgalParamNEnd
+    \fcParamNBegin{neighbor_search}
+      \cgalParamDescription{as in the call above}
+      \cgalParamType{a model of `NeighborSearch`}
+      \cgalParamDefault{`Point_kd_tree_search()`}
+    \cgalParamNEnd
+    \fcParamNBegin{jet_fitter}
+      \cgalParamDescription{as in the call above}
+      \cgalParamType{a model of `JetFitter`}
+      \cgalParamDefault{`Quadric_jet_fitter()`}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the
         computation, which then returns an empty vector}
@@ -206,7 +233,8 @@ compute_principal_curvatures(const PointRange& points, const Detection_parameter
   internal::check_enough_points(input.points().size(), parameters.degree_fitting);
   internal::Progress progress(internal::callback_of(np));
   std::vector<Principal_curvatures<GT>> curvatures;
-  if (!internal::fit_curvatures<ConcurrencyTag>(input.points(), parameters, input.normals(), progress, curvatures))
+  if (!internal::fit_curvatures<ConcurrencyTag>(input.points(), parameters, input.normals(), progress, curvatures,
+                                                 internal::estimation_models_of(np)))
     return {};
   return internal::on_input_points(curvatures, input.input);
 }

@@ -125,6 +125,17 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
       \cgalParamType{an integer in [2, `degree_fitting`]}
       \cgalParamDefault{2}
     \cgalParamNEnd
+    \fcParamNBegin{neighbor_search}
+      \cgalParamDescription{finds the neighbours of phase 1 (see `compute_principal_curvatures()`);
+        the curves are the same with every model}
+      \cgalParamType{a model of `NeighborSearch`}
+      \cgalParamDefault{`Point_kd_tree_search()`}
+    \cgalParamNEnd
+    \fcParamNBegin{jet_fitter}
+      \cgalParamDescription{fits the jets of phase 1 (see `compute_principal_curvatures()`)}
+      \cgalParamType{a model of `JetFitter`}
+      \cgalParamDefault{`Quadric_jet_fitter()`}
+    \cgalParamNEnd
     \cgalParamNBegin{neighbor_radius}
       \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
         3}
@@ -279,7 +290,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   {
     internal::Phase_timer timer(stats.phase_seconds[0]);
     if (!internal::estimate_curvatures<ConcurrencyTag>(pts, adaptive, input.normals(), progress, 0.0, 0.9,
-                                                        parameters, curvatures))
+                                                        parameters, curvatures, internal::estimation_models_of(np)))
       return interrupted();
     internal::resolve_lengths(np, parameters);
     candidates = select_feature_candidates<ConcurrencyTag>(curvatures, parameters);

@@ -25,6 +25,8 @@ enum correlation_threshold_t { correlation_threshold };
 enum correlation_radius_t { correlation_radius };
 enum ellipsoid_ratio_t { ellipsoid_ratio };
 enum neighborhood_policy_t { neighborhood_policy };
+enum neighbor_search_t { neighbor_search };
+enum jet_fitter_t { jet_fitter };
 enum gap_cone_angle_t { gap_cone_angle };
 enum maximum_gap_length_t { maximum_gap_length };
 enum join_t_junctions_t { join_t_junctions };
@@ -71,6 +73,10 @@ CGAL_FEATURE_CURVES_NAMED_PARAMETER(correlation_radius)
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(ellipsoid_ratio)
 /** Model of `CorrelationNeighborhood` used by phase 2. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(neighborhood_policy)
+/** Model of `NeighborSearch` that finds the nearest neighbours of phase 1. */
+CGAL_FEATURE_CURVES_NAMED_PARAMETER(neighbor_search)
+/** Model of `JetFitter` that fits the jets of phase 1. */
+CGAL_FEATURE_CURVES_NAMED_PARAMETER(jet_fitter)
 /** Half-angle xi, in degrees, of the cone in which phase 4 looks for the end it joins. */
 CGAL_FEATURE_CURVES_NAMED_PARAMETER(gap_cone_angle)
 /** Longest gap that phase 4 bridges. */

@@ -18,14 +18,14 @@ namespace Feature_curves {
 namespace internal {
 
 // The scale of the distinct points `input` into `p`, whose fit settings
-// resolve_fit() has set.
-template <class ConcurrencyTag, class GeomTraits>
-void measure_scale_of(const Distinct_input<GeomTraits>& input, bool adaptive, Detection_parameters& p)
+// resolve_fit() has set, with the phase-1 models of `np`.
+template <class ConcurrencyTag, class GeomTraits, class NP>
+void measure_scale_of(const Distinct_input<GeomTraits>& input, bool adaptive, const NP& np, Detection_parameters& p)
 {
   Progress silent;
   Neighbor_graph<GeomTraits> graph;
   const Same_side_rows<GeomTraits> same_side(input.normals());
-  measure_scale<ConcurrencyTag>(input.points(), adaptive, same_side, silent, graph, p);
+  measure_scale<ConcurrencyTag>(input.points(), adaptive, same_side, silent, graph, p, estimation_models_of(np));
 }
 
 // What a phase called on its own with named parameters uses: the scale is
@@ -40,7 +40,7 @@ Detection_parameters resolve_for_phase(const PointRange& points, const NP& np)
   if (!parameter_given(np, CGAL::internal_np::neighbor_radius)) {
     const auto input = read_distinct_input<ConcurrencyTag>(points, np);
     check_enough_points(input.points().size(), p.degree_fitting);
-    measure_scale_of<ConcurrencyTag>(input, adaptive, p);
+    measure_scale_of<ConcurrencyTag>(input, adaptive, np, p);
   }
   resolve_lengths(np, p);
   return p;
@@ -68,8 +68,8 @@ Detection_parameters resolve_for_phase(const PointRange& points, const NP& np)
   `CGAL::Parallel_if_available_tag`; all give the same values.
   \param points the input points
   \param np the named parameters of `detect_feature_curves()`: those below are
-  read or resolved, the others (`neighborhood_policy`, `callback`, the output
-  maps) are left to the phases; every number also accepts a `std::optional`,
+  read or resolved, the others (`jet_fitter`, `neighborhood_policy`, `callback`,
+  the output maps) are left to the phases; every number also accepts a `std::optional`,
   an empty one meaning the default:
   \cgalNamedParamsBegin
     \cgalParamNBegin{point_map}
@@ -110,6 +110,12 @@ Detection_parameters resolve_for_phase(const PointRange& points, const NP& np)
       \cgalParamDescription{the degree of the Monge form read from the jet}
       \cgalParamType{an integer in [2, `degree_fitting`]}
       \cgalParamDefault{2}
+    \cgalParamNEnd
+    \fcParamNBegin{neighbor_search}
+      \cgalParamDescription{the search of the neighbour graph that measures the scale (see
+        `compute_principal_curvatures()`); every model measures the same}
+      \cgalParamType{a model of `NeighborSearch`}
+      \cgalParamDefault{`Point_kd_tree_search()`}
     \cgalParamNEnd
     \cgalParamNBegin{neighbor_radius}
       \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
@@ -189,7 +195,7 @@ Detection_parameters resolve_detection_parameters(const PointRange& points,
   internal::resolve_fit(np, p, adaptive);
   const auto input = internal::read_distinct_input<ConcurrencyTag>(points, np);
   internal::check_enough_points(input.points().size(), p.degree_fitting);
-  internal::measure_scale_of<ConcurrencyTag>(input, adaptive, p);
+  internal::measure_scale_of<ConcurrencyTag>(input, adaptive, np, p);
   internal::resolve_lengths(np, p);
   return p;
 }

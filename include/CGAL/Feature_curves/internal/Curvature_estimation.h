@@ -8,14 +8,13 @@
 #include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/internal/Estimation_models.h>
+#include <CGAL/Feature_curves/internal/Jet_fits.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
-#include <CGAL/Feature_curves/internal/Quadric_jet_fitter.h>
 #include <CGAL/Feature_curves/internal/Resolve_parameters.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
-
-#include <CGAL/Monge_via_jet_fitting.h>
 
 #include <algorithm>
 #include <cmath>
@@ -46,23 +45,6 @@ struct Fit_settings
 };
 
 
-// Turns a Monge form (CGAL's convention: k1 >= k2, positive when the surface
-// bends towards the Monge normal n, (d1, d2, n) direct) into the package's
-// convention with the normal kept as n: curvatures change sign, so the
-// largest of ours is -k2 along d2.  (d2, -d1, n) is direct.
-template <class GeomTraits, class MongeForm>
-Principal_curvatures<GeomTraits> from_monge_form(const MongeForm& m)
-{
-  Principal_curvatures<GeomTraits> c;
-  c.k_max = -m.principal_curvatures(1);
-  c.k_min = -m.principal_curvatures(0);
-  c.d_max = m.minimal_principal_direction();
-  c.d_min = -m.maximal_principal_direction();
-  c.normal = m.normal_direction();
-  c.valid = true;
-  return c;
-}
-
 // The same quantities seen from the opposite normal.
 template <class GeomTraits>
 void flip_orientation(Principal_curvatures<GeomTraits>& c)
@@ -74,72 +56,19 @@ void flip_orientation(Principal_curvatures<GeomTraits>& c)
   c.normal = -c.normal;
 }
 
-template <class GeomTraits>
-bool is_finite(const Principal_curvatures<GeomTraits>& c)
-{
-  auto ok = [](const typename GeomTraits::Vector_3& v) {
-    return std::isfinite(CGAL::to_double(v.x())) && std::isfinite(CGAL::to_double(v.y())) &&
-           std::isfinite(CGAL::to_double(v.z()));
-  };
-  return std::isfinite(CGAL::to_double(c.k_max)) && std::isfinite(CGAL::to_double(c.k_min)) &&
-         ok(c.d_max) && ok(c.d_min) && ok(c.normal);
-}
-
-// The package's curvatures from a degree-2 jet (CGAL's convention, normal n
-// kept), as `from_monge_form` does for CGAL's Monge form.
-template <class GeomTraits>
-Principal_curvatures<GeomTraits> from_quadric_jet(const Quadric_jet& jet)
-{
-  typedef typename GeomTraits::Vector_3 Vector_3;
-  auto vector = [](const std::array<double, 3>& v) { return Vector_3(v[0], v[1], v[2]); };
-  Principal_curvatures<GeomTraits> c;
-  c.k_max = -jet.k2;
-  c.k_min = -jet.k1;
-  c.d_max = vector(jet.d2);
-  c.d_min = -vector(jet.d1);
-  c.normal = vector(jet.n);
-  c.valid = true;
-  return c;
-}
-
-// A neighbourhood whose points are (nearly) collinear has no tangent plane.
-// The bound is well above the rounding of the eigenvalues of exactly collinear
-// points (about 1e-9 of the largest), and well below any real strip of a
-// surface (its width would be a thousandth of its length).
-inline bool has_tangent_plane(double pca_largest, double pca_middle)
-{
-  return pca_middle > 1e-6 * pca_largest;
-}
-
 // Fits a jet to the k points of `row` (the point, then its nearest
-// neighbours): the package's own degree-2 fitter by default,
-// `CGAL::Monge_via_jet_fitting` for higher degrees.  `residual` receives the
-// fit's RMS residual (degree 2 only).
-template <class GeomTraits>
+// neighbours) with `fitter`.  `residual`, when given, receives the RMS
+// residual of the package's degree-2 fit instead, the measure of the noise
+// whatever the fitter.
+template <class GeomTraits, class JetFitter = Quadric_jet_fitter>
 Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std::vector<typename GeomTraits::Point_3>& points,
-                                            std::size_t k, const Fit_settings& settings, double* residual = nullptr)
+                                            std::size_t k, const Fit_settings& settings, double* residual = nullptr,
+                                            const JetFitter& fitter = JetFitter())
 {
   typedef typename GeomTraits::Point_3 Point_3;
-  Principal_curvatures<GeomTraits> c;
-  if (settings.degree_fitting == 2 && settings.degree_monge == 2) {
-    const Quadric_jet jet = fit_quadric_jet(k, [&](std::size_t j) -> const Point_3& { return points[row[j]]; });
-    if (!jet.valid || !has_tangent_plane(jet.pca_largest, jet.pca_middle)) return c;
-    if (residual) *residual = jet.residual;
-    c = from_quadric_jet<GeomTraits>(jet);
-  } else {
-    thread_local std::vector<Point_3> neighborhood;
-    neighborhood.clear();
-    for (std::size_t j = 0; j < k; ++j) neighborhood.push_back(points[row[j]]);
-    CGAL::Monge_via_jet_fitting<GeomTraits> fitter;
-    const auto monge = fitter(neighborhood.begin(), neighborhood.end(), settings.degree_fitting,
-                              settings.degree_monge);
-    if (!has_tangent_plane(CGAL::to_double(fitter.pca_basis(0).first),
-                           CGAL::to_double(fitter.pca_basis(1).first)))
-      return c;
-    c = from_monge_form<GeomTraits>(monge);
-  }
-  if (!is_finite(c)) return Principal_curvatures<GeomTraits>();
-  return c;
+  const auto point = [&](std::size_t j) -> const Point_3& { return points[row[j]]; };
+  if (residual) return quadric_curvatures<GeomTraits>(k, point, residual);
+  return fitter.template fit<GeomTraits>(k, point, settings.degree_fitting, settings.degree_monge);
 }
 
 // The neighbourhoods of the fits, kept on one side of thin walls when the
@@ -190,11 +119,11 @@ private:
 // `graph` when it holds k, otherwise found again and not stored (a graph of
 // k = 60 on a noisy cloud would take 240 bytes a point).  Normals are left as
 // the fits give them.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models>
 bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
               const Neighbor_graph<GeomTraits>& graph, std::size_t k, const Fit_settings& settings,
               const Same_side_rows<GeomTraits>& same_side, Progress& progress,
-              std::vector<Principal_curvatures<GeomTraits>>& out)
+              std::vector<Principal_curvatures<GeomTraits>>& out, const Models& models)
 {
   out.resize(points.size()); // every entry is written below
   k = std::min(k, points.size());
@@ -203,10 +132,12 @@ bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points,
     std::size_t kept = k;
     const std::uint32_t* fitted = same_side(i, row, kept, scratch);
     // Too few left on its side for a jet: no curvature (as for collinear points).
-    out[i] = kept >= settings.points_needed() ? fit_jet_at<GeomTraits>(fitted, points, kept, settings)
-                                              : Principal_curvatures<GeomTraits>();
+    out[i] = kept >= settings.points_needed()
+               ? fit_jet_at<GeomTraits>(fitted, points, kept, settings, nullptr, models.fitter)
+               : Principal_curvatures<GeomTraits>();
   };
-  if (k > graph.k()) return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit);
+  if (k > graph.k())
+    return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit, models.search);
   for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end && progress.advance(); ++i) fit(std::uint32_t(i), graph.neighbors(i));
   });
@@ -274,13 +205,14 @@ void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
 // The first steps of phase 1: the neighbour graph, the average spacing, the
 // noise and the number of neighbours of the fits, into `p` (whose k is the
 // user's when `adaptive` is false).
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models = Estimation_models<>>
 bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
                    const Same_side_rows<GeomTraits>& same_side, Progress& progress,
-                   Neighbor_graph<GeomTraits>& graph, Detection_parameters& p)
+                   Neighbor_graph<GeomTraits>& graph, Detection_parameters& p, const Models& models = Models())
 {
   const std::size_t first_k = adaptive ? Default_parameters::number_of_neighbors : p.number_of_neighbors;
-  if (!graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress)) return false;
+  if (!graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress, models.search))
+    return false;
   p.scale_neighbors = graph.k();
   p.average_spacing = CGAL::to_double(graph.template average_spacing<ConcurrencyTag>(points));
   p.noise = estimate_noise<ConcurrencyTag>(points, graph, std::min(first_k, graph.k()), same_side);
@@ -291,26 +223,29 @@ bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, bool
 
 // The jets of every point, oriented: the fits of `fit`, the orientation
 // along the normals of `reference` or along the neighbour graph.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models>
 bool fit_oriented_jets(const std::vector<typename GeomTraits::Point_3>& points,
                        const Neighbor_graph<GeomTraits>& graph, const Fit_settings& fit,
                        const std::vector<typename GeomTraits::Vector_3>* reference,
                        const Same_side_rows<GeomTraits>& same_side, Progress& progress,
-                       std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+                       std::vector<Principal_curvatures<GeomTraits>>& curvatures, const Models& models)
 {
-  if (!fit_jets<ConcurrencyTag>(points, graph, fit.number_of_neighbors, fit, same_side, progress, curvatures))
+  if (!fit_jets<ConcurrencyTag>(points, graph, fit.number_of_neighbors, fit, same_side, progress, curvatures,
+                                models))
     return false;
   orient_curvatures<ConcurrencyTag>(points, graph, reference, curvatures);
   return true;
 }
 
-// Phase 1 from the named parameters: the scale measured, then the jets.
-// The progress covers [begin, end) of the run.
-template <class ConcurrencyTag, class GeomTraits>
+// Phase 1 from the named parameters: the scale measured, then the jets, with
+// the search and the fitter of `models`.  The progress covers [begin, end) of
+// the run.
+template <class ConcurrencyTag, class GeomTraits, class Models = Estimation_models<>>
 bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
                          const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
                          double begin, double end, Detection_parameters& p,
-                         std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+                         std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                         const Models& models = Models())
 {
   const std::size_t n = points.size();
   const double span = end - begin;
@@ -321,32 +256,32 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
   const Same_side_rows<GeomTraits> same_side(reference);
   Neighbor_graph<GeomTraits> graph;
   run_together<ConcurrencyTag>(
-    [&] { measured = measure_scale<ConcurrencyTag>(points, adaptive, same_side, progress, graph, p); },
+    [&] { measured = measure_scale<ConcurrencyTag>(points, adaptive, same_side, progress, graph, p, models); },
     [&] { curvatures.resize(n); });
   if (!measured) return false;
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
   if (!fit_oriented_jets<ConcurrencyTag>(points, graph, Fit_settings::from(p), reference, same_side, progress,
-                                         curvatures))
+                                         curvatures, models))
     return false;
   return progress.report(end);
 }
 
 // Phase 1 from resolved parameters: the graph of `p.scale_neighbors`, the
 // jets of `p.number_of_neighbors`, as estimate_curvatures() makes them.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models = Estimation_models<>>
 bool fit_curvatures(const std::vector<typename GeomTraits::Point_3>& points, const Detection_parameters& p,
                     const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
-                    std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+                    std::vector<Principal_curvatures<GeomTraits>>& curvatures, const Models& models = Models())
 {
   const std::size_t n = points.size();
   progress.start_step(n, 0.0, 0.3);
   const Same_side_rows<GeomTraits> same_side(reference);
   Neighbor_graph<GeomTraits> graph;
-  if (!graph.template build<ConcurrencyTag>(points, p.scale_neighbors, progress)) return false;
+  if (!graph.template build<ConcurrencyTag>(points, p.scale_neighbors, progress, models.search)) return false;
   curvatures.resize(n);
   progress.start_step(n, 0.3, 0.95);
   if (!fit_oriented_jets<ConcurrencyTag>(points, graph, Fit_settings::from(p), reference, same_side, progress,
-                                         curvatures))
+                                         curvatures, models))
     return false;
   return progress.report(1.0);
 }

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The k nearest neighbours of every point, found once (exact search, the same
-// neighbours as CGAL's orthogonal k-neighbour search) and kept for the fit,
-// the normal orientation and the average spacing.
+// The k nearest neighbours of every point, found once by a model of
+// `NeighborSearch` (exact search, ties to the smaller index) and kept for the
+// fit, the normal orientation and the average spacing.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
 #define CGAL_FEATURE_CURVES_INTERNAL_NEIGHBOR_GRAPH_H
 
 #include <CGAL/Kernel/global_functions.h>
+#include <CGAL/Feature_curves/Point_kd_tree_search.h>
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
-#include <CGAL/Feature_curves/internal/Point_kd_tree.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/for_each.h>
@@ -30,34 +30,35 @@ public:
 
   Neighbor_graph() = default;
 
-  // Row i lists the k nearest points of point i by increasing distance; the
-  // point itself comes first (points are distinct).  Returns false if the
-  // progress callback interrupted the search.
-  template <class ConcurrencyTag>
-  bool build(const std::vector<Point_3>& points, std::size_t k, Progress& progress)
+  // Row i lists the k nearest points of point i by increasing distance, as
+  // `search` finds them; the point itself comes first (points are distinct).
+  // Returns false if the progress callback interrupted the search.
+  template <class ConcurrencyTag, class NeighborSearch = Point_kd_tree_search>
+  bool build(const std::vector<Point_3>& points, std::size_t k, Progress& progress,
+             const NeighborSearch& search = NeighborSearch())
   {
     m_k = std::min(k, points.size());
     m_indices.clear();
     m_indices.resize(points.size() * m_k); // filled below, in parallel with Parallel_tag
-    return for_each_row<ConcurrencyTag>(points, m_k, progress, [&](std::uint32_t i, const std::uint32_t* row) {
+    const auto store = [&](std::uint32_t i, const std::uint32_t* row) {
       std::copy(row, row + m_k, &m_indices[std::size_t(i) * m_k]);
-    });
+    };
+    return for_each_row<ConcurrencyTag>(points, m_k, progress, store, search);
   }
 
   // Calls f(i, row) for every point i, with row its k nearest points as
   // `build` stores them, without storing them: for a k too large to keep
   // (k times 4 bytes a point).  Returns false if the callback interrupted.
-  template <class ConcurrencyTag, class F>
-  static bool for_each_row(const std::vector<Point_3>& points, std::size_t k, Progress& progress, const F& f)
+  template <class ConcurrencyTag, class F, class NeighborSearch = Point_kd_tree_search>
+  static bool for_each_row(const std::vector<Point_3>& points, std::size_t k, Progress& progress, const F& f,
+                           const NeighborSearch& search = NeighborSearch())
   {
     k = std::min(k, points.size());
-    const Point_kd_tree tree(points, ConcurrencyTag());
+    const auto tree = search.template build<ConcurrencyTag>(points);
     CGAL::for_each<ConcurrencyTag>(tree.order(), [&](std::uint32_t i) {
       if (!progress.advance()) return false;
-      thread_local std::vector<Point_kd_tree::Neighbor> best;
       thread_local std::vector<std::uint32_t> found, row;
-      const Point_3& p = points[i];
-      tree.nearest({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, k, best, found);
+      tree.nearest(i, k, found);
       row.clear();
       row.push_back(i);
       for (std::size_t j = 0; j < found.size() && row.size() < k; ++j)
