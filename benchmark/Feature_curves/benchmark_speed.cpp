@@ -2,7 +2,9 @@
 // phase, for both neighbourhood policies, sequential and parallel, with its
 // peak memory, beside two peers run on the same clouds in the same run:
 // CGAL's VCM edge detection and a plain loop of k-neighbour search +
-// Monge_via_jet_fitting.  See README.md beside this file.
+// Monge_via_jet_fitting; and the models of phase 1 (the two neighbour
+// searches, the two jet fitters) side by side on fandisk and armadillo_173k
+// (speed/phase1_models.h).  See README.md beside this file.
 //
 //   benchmark_speed [--out DIR] [--models DIR] [--quick] [--no-peers] [benchmark flags...]
 //   benchmark_speed --profile CLOUD [--pipeline-only] [--models DIR]
@@ -25,6 +27,7 @@
 
 #include "speed/clouds.h"
 #include "speed/peers.h"
+#include "speed/phase1_models.h"
 #include "speed/plot.h"
 
 #include <CGAL/Feature_curves/Growing_sphere_neighborhood.h>
@@ -281,10 +284,45 @@ void measure(benchmark::State& state, std::size_t n, F&& call)
   }
 }
 
+// The clouds on which the models of phase 1 are timed side by side.
+bool times_phase1_models(const Cloud& c) { return c.name == "fandisk" || c.name == "armadillo_173k"; }
+
+// phase1_models/<cloud>/...: each search (tree and rows), each fitter on the
+// rows of the default search, found before the timed runs.
+void register_phase1_models(const Cloud* c)
+{
+  namespace FC = CGAL::Feature_curves;
+  const std::string prefix = "phase1_models/" + c->name + "/";
+  auto rows = std::make_shared<std::vector<std::uint32_t>>();
+  auto add = [&](const std::string& name, bool needs_rows, std::function<void(benchmark::State&)> run) {
+    benchmark::RegisterBenchmark((prefix + name).c_str(), [c, rows, needs_rows, run](benchmark::State& state) {
+      if (needs_rows && rows->empty()) *rows = search_rows<FC::Point_kd_tree_search>(c->points);
+      measure(state, c->points.size(), run);
+    })
+      ->UseManualTime()
+      ->Iterations(1)
+      ->Repetitions(5)
+      ->Unit(benchmark::kMillisecond);
+  };
+  add("search/point_kd_tree", false, [c](benchmark::State&) {
+    benchmark::DoNotOptimize(search_rows<FC::Point_kd_tree_search>(c->points).data());
+  });
+  add("search/orthogonal", false, [c](benchmark::State&) {
+    benchmark::DoNotOptimize(search_rows<FC::Orthogonal_neighbor_search>(c->points).data());
+  });
+  add("fit/quadric", true, [c, rows](benchmark::State& s) {
+    s.counters["valid"] = double(fit_rows<Kernel, FC::Quadric_jet_fitter>(c->points, *rows));
+  });
+  add("fit/monge", true, [c, rows](benchmark::State& s) {
+    s.counters["valid"] = double(fit_rows<Kernel, FC::Monge_jet_fitter>(c->points, *rows));
+  });
+}
+
 void register_benchmarks(std::vector<Cloud>& clouds, const Options& o)
 {
   for (Cloud& cloud : clouds) {
     const Cloud* c = &cloud;
+    if (o.peers && times_phase1_models(cloud)) register_phase1_models(c);
     for (const Configuration& k : cloud.configurations) {
       const std::string name = pipeline_name(cloud, k);
       benchmark::RegisterBenchmark(name.c_str(), [c, k, name](benchmark::State& state) {
@@ -1074,6 +1112,18 @@ int main(int argc, char** argv)
     final_report.write_csv(csv);
   }
   final_report.write_plot((fs::path(o.out) / "speed_scaling.svg").string());
+  {
+    std::vector<std::string> names;
+    for (const Cloud& c : clouds)
+      if (times_phase1_models(c)) names.push_back(c.name);
+    const auto median = [&](const std::string& name, const std::string& counter) {
+      const Measurement* m = final_report.find(name);
+      return m ? m->median(counter) : NAN;
+    };
+    std::ofstream md(fs::path(o.out) / "speed_results.md", std::ios::app);
+    write_phase1_models_table(md, names, median);
+    write_phase1_models_table(std::cout, names, median);
+  }
   std::cout << "\n";
   final_report.write_markdown(std::cout);
   std::cout << "\nwritten: " << (fs::path(o.out) / "speed_results.md").string() << ", speed_results.csv, "
