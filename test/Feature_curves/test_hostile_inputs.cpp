@@ -31,8 +31,8 @@
 // |     |                                                   | exact and every default is relative)                                       |
 // | H8b | cube 8000 scaled by 2^-600 and 2^600              | Invalid_input_error, or the unscaled curves scaled, within 0.5 s (squared  |
 // |     | (squared distances underflow / overflow)          | distances of neighbours are not representable in double)                   |
-// | H9  | cube 8000 scaled by (1e3, 1, 1e-3), (1, 1, 1e-9), | sane                                                                        |
-// |     | (1e6, 1e-6, 1)                                    |                                                                             |
+// | H9  | cube 8000 scaled by (1e3, 1, 1e-3), (1, 1, 1e-9), | sane, and no curves (or refused): each is flat at the scale of its spacing |
+// |     | (1e6, 1e-6, 1)                                    | (a plate far thinner than s, a double sheet, a strip), as in H10            |
 // | H10 | collinear (exact; 1e-9 noise), planar (random     | no candidates, no curves                                                    |
 // |     | tilted patch; regular grid, all distances tied)   |                                                                             |
 // | H11 | cube 12000 + 10% uniform outliers in [-1.5,1.5]^3 | sane; every edge covered >= 80% within 3 s (s of the cube alone)            |
@@ -42,8 +42,9 @@
 // |     | is every candidate's neighbour in phases 2 to 4); | per type (c candidates): quadratic in the candidates, the documented cost  |
 // |     | number_of_neighbors = n = 2000 (phase 1)          | of a radius that covers the cloud; k = n: O(n k) = O(n^2) fits, completes, |
 // |     |                                                   | sane, time printed                                                          |
-// | H13b| neighbor_radius and its factor 1e200, 1e300;      | Invalid_input_error, or sane (no NaN in the output)                        |
-// |     | correlation_radius, maximum_gap_length 1e300      |                                                                             |
+// | H13b| neighbor_radius and its factor 1e200, 1e300;      | Invalid_input_error, or sane (no NaN in the output) and no curves: a      |
+// |     | correlation_radius 1e300                          | neighbourhood covering the cube holds three directions of edges            |
+// |     | maximum_gap_length 1e300                          | sane, curves, every edge covered >= 80% within 3 s (only phase 4 changes)  |
 // | H14 | nonsense parameters: negative, zero, NaN, inf,    | Invalid_input_error for each value out of its documented range; values at  |
 // |     | out of range, for every parameter                 | the ends of the ranges (0 and 1 for sigma, inf thresholds...) are sane     |
 //
@@ -144,19 +145,28 @@ void check_sane(const Network& net, const std::vector<Point_3>& points, const st
   EXPECT_EQ(ends_on_curve_insides(net), 0u);
 }
 
-// Either a documented refusal or a sane result.
+// What a hostile case must give, beyond sanity: curves (no refusal, at
+// least one polyline), or none (a refusal or an empty network).
+enum class Expect { CURVES, NO_CURVES };
+
+// Runs `run` and asserts `expect`; returns the network (empty if refused).
 template <class Run>
-void refused_or_sane(Run run, const std::vector<Point_3>& points, const std::string& what, bool* refused = nullptr)
+Network expect_outcome(Run run, const std::vector<Point_3>& points, const std::string& what, Expect expect)
 {
   try {
     const Network net = run();
     check_sane(net, points, what);
     std::cout << "[ observed ] " << what << ": " << net.polylines.size() << " polylines, omega "
               << net.statistics.parameters.neighbor_radius << "\n";
-    if (refused) *refused = false;
+    if (expect == Expect::CURVES)
+      EXPECT_FALSE(net.polylines.empty()) << what << ": curves expected";
+    else
+      EXPECT_TRUE(net.polylines.empty()) << what << ": no curves expected";
+    return net;
   } catch (const FC::Invalid_input_error& e) {
     std::cout << "[ observed ] " << what << ": refused: " << e.what() << "\n";
-    if (refused) *refused = true;
+    EXPECT_EQ(expect, Expect::NO_CURVES) << what << ": refused where curves were expected";
+    return Network();
   }
 }
 
@@ -463,7 +473,10 @@ TEST(HostileInputs, H8b_MagnitudesWhoseSquaresAreNotRepresentableAreRefusedOrExa
   }
 }
 
-TEST(HostileInputs, H9_ExtremeAnisotropicScalingIsSane)
+// Each scaled cube is flat at the scale of its spacing: (1e3, 1, 1e-3) a
+// plate 0.002 thick with a spacing of about 2, (1, 1, 1e-9) a double sheet,
+// (1e6, 1e-6, 1) a strip in the plane y = 0.  A plane has no creases.
+TEST(HostileInputs, H9_ExtremeAnisotropicScalingIsSaneAndFlat)
 {
   const Reference& ref = reference_cube();
   struct Scale { double x, y, z; };
@@ -471,7 +484,7 @@ TEST(HostileInputs, H9_ExtremeAnisotropicScalingIsSane)
     std::vector<Point_3> points;
     for (const Point_3& p : ref.points) points.emplace_back(p.x() * s.x, p.y() * s.y, p.z() * s.z);
     const std::string what = "scale (" + std::to_string(s.x) + ", " + std::to_string(s.y) + ", " + std::to_string(s.z) + ")";
-    refused_or_sane([&] { return FC::detect_feature_curves(points); }, points, what);
+    expect_outcome([&] { return FC::detect_feature_curves(points); }, points, what, Expect::NO_CURVES);
   }
 }
 
@@ -618,19 +631,24 @@ TEST(HostileInputs, H13_HugeRadiiCompleteWithDocumentedWork)
   }
 }
 
-TEST(HostileInputs, H13b_RadiiWhoseSquaresOverflowAreRefusedOrSane)
+TEST(HostileInputs, H13b_RadiiCoveringTheCloudGiveNoCurvesAHugeGapKeepsTheEdges)
 {
   const std::vector<Point_3> points = sample_cube(3000, 1.0, 0.0, 42);
+  // An omega or a delta that covers the cloud: phase 2 sees the candidates of
+  // the three directions of edges at once, which lie along no line.
   for (double radius : {1e200, 1e300})
-    refused_or_sane([&] { return FC::detect_feature_curves(points, CGAL::parameters::neighbor_radius(radius)); },
-                    points, "neighbor_radius " + std::to_string(radius));
+    expect_outcome([&] { return FC::detect_feature_curves(points, CGAL::parameters::neighbor_radius(radius)); },
+                   points, "neighbor_radius " + std::to_string(radius), Expect::NO_CURVES);
   for (double factor : {1e200, 1e300})
-    refused_or_sane([&] { return FC::detect_feature_curves(points, FP::neighbor_radius_factor(factor)); }, points,
-                    "neighbor_radius_factor " + std::to_string(factor));
-  refused_or_sane([&] { return FC::detect_feature_curves(points, FP::correlation_radius(1e300)); }, points,
-                  "correlation_radius 1e300");
-  refused_or_sane([&] { return FC::detect_feature_curves(points, FP::maximum_gap_length(1e300)); }, points,
-                  "maximum_gap_length 1e300");
+    expect_outcome([&] { return FC::detect_feature_curves(points, FP::neighbor_radius_factor(factor)); }, points,
+                   "neighbor_radius_factor " + std::to_string(factor), Expect::NO_CURVES);
+  expect_outcome([&] { return FC::detect_feature_curves(points, FP::correlation_radius(1e300)); }, points,
+                 "correlation_radius 1e300", Expect::NO_CURVES);
+  // Only phase 4 sees the gap: the edges are found, and still covered.
+  const double s = spacing_of(points);
+  const Network net = expect_outcome([&] { return FC::detect_feature_curves(points, FP::maximum_gap_length(1e300)); },
+                                     points, "maximum_gap_length 1e300", Expect::CURVES);
+  for (const Segment& e : cube_edges(1.0)) EXPECT_GE(coverage(e, net.polylines, 3 * s), 0.8);
 }
 
 // ---------------------------------------------------------------------------
