@@ -1,8 +1,11 @@
 // Named parameters: points with normals stored as pairs, read through CGAL's
 // property maps, and the package's own parameters, among which the growing
-// sphere of Pang & Pang instead of the default ellipsoid for phase 2.
+// sphere of Pang & Pang instead of the default ellipsoid for phase 2; then
+// the same detection with CGAL's neighbour search and jet fitter in phase 1.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Feature_curves/Growing_sphere_neighborhood.h>
+#include <CGAL/Feature_curves/Monge_jet_fitter.h>
+#include <CGAL/Feature_curves/Orthogonal_neighbor_search.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
 #include <CGAL/Feature_curves/parameters.h>
 #include <CGAL/property_map.h>
@@ -59,5 +62,13 @@ int main()
   }
   std::cout << curves.size() << " feature curves: " << ridges << " ridges, " << valleys << " valleys"
             << " (omega " << curves.statistics.parameters.neighbor_radius << ")" << std::endl;
+
+  //! [CGAL models]
+  const auto with_cgal = FC::detect_feature_curves(
+    points, FC::parameters::combine(CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>()),
+                                    FC::parameters::neighbor_search(FC::Orthogonal_neighbor_search()),
+                                    FC::parameters::jet_fitter(FC::Monge_jet_fitter())));
+  //! [CGAL models]
+  std::cout << "with CGAL's search and fitter: " << with_cgal.size() << " feature curves" << std::endl;
   return ridges > 0 && valleys > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
