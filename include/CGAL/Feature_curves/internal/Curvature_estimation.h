@@ -8,16 +8,15 @@
 #include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
+#include <CGAL/Feature_curves/internal/Estimation_models.h>
+#include <CGAL/Feature_curves/internal/Jet_fits.h>
 #include <CGAL/Feature_curves/internal/Local_scale.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
-#include <CGAL/Feature_curves/internal/Quadric_jet_fitter.h>
 #include <CGAL/Feature_curves/internal/Resolve_parameters.h>
 #include <CGAL/Feature_curves/internal/Sheet_split.h>
 #include <CGAL/Feature_curves/internal/orient_normals.h>
-
-#include <CGAL/Monge_via_jet_fitting.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,23 +47,6 @@ struct Fit_settings
 };
 
 
-// Turns a Monge form (CGAL's convention: k1 >= k2, positive when the surface
-// bends towards the Monge normal n, (d1, d2, n) direct) into the package's
-// convention with the normal kept as n: curvatures change sign, so the
-// largest of ours is -k2 along d2.  (d2, -d1, n) is direct.
-template <class GeomTraits, class MongeForm>
-Principal_curvatures<GeomTraits> from_monge_form(const MongeForm& m)
-{
-  Principal_curvatures<GeomTraits> c;
-  c.k_max = -m.principal_curvatures(1);
-  c.k_min = -m.principal_curvatures(0);
-  c.d_max = m.minimal_principal_direction();
-  c.d_min = -m.maximal_principal_direction();
-  c.normal = m.normal_direction();
-  c.valid = true;
-  return c;
-}
-
 // The same quantities seen from the opposite normal.
 template <class GeomTraits>
 void flip_orientation(Principal_curvatures<GeomTraits>& c)
@@ -76,72 +58,19 @@ void flip_orientation(Principal_curvatures<GeomTraits>& c)
   c.normal = -c.normal;
 }
 
-template <class GeomTraits>
-bool is_finite(const Principal_curvatures<GeomTraits>& c)
-{
-  auto ok = [](const typename GeomTraits::Vector_3& v) {
-    return std::isfinite(CGAL::to_double(v.x())) && std::isfinite(CGAL::to_double(v.y())) &&
-           std::isfinite(CGAL::to_double(v.z()));
-  };
-  return std::isfinite(CGAL::to_double(c.k_max)) && std::isfinite(CGAL::to_double(c.k_min)) &&
-         ok(c.d_max) && ok(c.d_min) && ok(c.normal);
-}
-
-// The package's curvatures from a degree-2 jet (CGAL's convention, normal n
-// kept), as `from_monge_form` does for CGAL's Monge form.
-template <class GeomTraits>
-Principal_curvatures<GeomTraits> from_quadric_jet(const Quadric_jet& jet)
-{
-  typedef typename GeomTraits::Vector_3 Vector_3;
-  auto vector = [](const std::array<double, 3>& v) { return Vector_3(v[0], v[1], v[2]); };
-  Principal_curvatures<GeomTraits> c;
-  c.k_max = -jet.k2;
-  c.k_min = -jet.k1;
-  c.d_max = vector(jet.d2);
-  c.d_min = -vector(jet.d1);
-  c.normal = vector(jet.n);
-  c.valid = true;
-  return c;
-}
-
-// A neighbourhood whose points are (nearly) collinear has no tangent plane.
-// The bound is well above the rounding of the eigenvalues of exactly collinear
-// points (about 1e-9 of the largest), and well below any real strip of a
-// surface (its width would be a thousandth of its length).
-inline bool has_tangent_plane(double pca_largest, double pca_middle)
-{
-  return pca_middle > 1e-6 * pca_largest;
-}
-
 // Fits a jet to the k points of `row` (the point, then its nearest
-// neighbours): the package's own degree-2 fitter by default,
-// `CGAL::Monge_via_jet_fitting` for higher degrees.  `residual` receives the
-// fit's RMS residual (degree 2 only).
-template <class GeomTraits>
+// neighbours) with `fitter`.  `residual`, when given, receives the RMS
+// residual of the package's degree-2 fit instead, the measure of the noise
+// whatever the fitter.
+template <class GeomTraits, class JetFitter = Quadric_jet_fitter>
 Principal_curvatures<GeomTraits> fit_jet_at(const std::uint32_t* row, const std::vector<typename GeomTraits::Point_3>& points,
-                                            std::size_t k, const Fit_settings& settings, double* residual = nullptr)
+                                            std::size_t k, const Fit_settings& settings, double* residual = nullptr,
+                                            const JetFitter& fitter = JetFitter())
 {
   typedef typename GeomTraits::Point_3 Point_3;
-  Principal_curvatures<GeomTraits> c;
-  if (settings.degree_fitting == 2 && settings.degree_monge == 2) {
-    const Quadric_jet jet = fit_quadric_jet(k, [&](std::size_t j) -> const Point_3& { return points[row[j]]; });
-    if (!jet.valid || !has_tangent_plane(jet.pca_largest, jet.pca_middle)) return c;
-    if (residual) *residual = jet.residual;
-    c = from_quadric_jet<GeomTraits>(jet);
-  } else {
-    thread_local std::vector<Point_3> neighborhood;
-    neighborhood.clear();
-    for (std::size_t j = 0; j < k; ++j) neighborhood.push_back(points[row[j]]);
-    CGAL::Monge_via_jet_fitting<GeomTraits> fitter;
-    const auto monge = fitter(neighborhood.begin(), neighborhood.end(), settings.degree_fitting,
-                              settings.degree_monge);
-    if (!has_tangent_plane(CGAL::to_double(fitter.pca_basis(0).first),
-                           CGAL::to_double(fitter.pca_basis(1).first)))
-      return c;
-    c = from_monge_form<GeomTraits>(monge);
-  }
-  if (!is_finite(c)) return Principal_curvatures<GeomTraits>();
-  return c;
+  const auto point = [&](std::size_t j) -> const Point_3& { return points[row[j]]; };
+  if (residual) return quadric_curvatures<GeomTraits>(k, point, residual);
+  return fitter.template fit<GeomTraits>(k, point, settings.degree_fitting, settings.degree_monge);
 }
 
 // The neighbourhoods of the fits, kept on one side of thin walls: a fit
@@ -257,13 +186,14 @@ void orient_curvatures(const std::vector<typename GeomTraits::Point_3>& points,
 // The first steps of phase 1: the neighbour graph, the average spacing, the
 // noise and the number of neighbours of the fits, into `p` (whose k is the
 // user's when `adaptive` is false).
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models = Estimation_models<>>
 bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
                    const Same_side_rows<GeomTraits>& same_side, Progress& progress,
-                   Neighbor_graph<GeomTraits>& graph, Detection_parameters& p)
+                   Neighbor_graph<GeomTraits>& graph, Detection_parameters& p, const Models& models = Models())
 {
   const std::size_t first_k = adaptive ? Default_parameters::number_of_neighbors : p.number_of_neighbors;
-  if (!graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress)) return false;
+  if (!graph.template build<ConcurrencyTag>(points, std::max<std::size_t>(first_k, 7), progress, models.search))
+    return false;
   p.scale_neighbors = graph.k();
   p.average_spacing = CGAL::to_double(graph.template average_spacing<ConcurrencyTag>(points));
   p.noise = estimate_noise<ConcurrencyTag>(points, graph, std::min(first_k, graph.k()), same_side);
@@ -273,33 +203,37 @@ bool measure_scale(const std::vector<typename GeomTraits::Point_3>& points, bool
 }
 
 // The jet of point i fitted to `row` (its k nearest points, itself first)
-// kept on its sheet.
-template <class GeomTraits>
+// kept on its sheet, by the fitter of `models`.
+template <class GeomTraits, class Models>
 Principal_curvatures<GeomTraits> fit_point(std::uint32_t i, const std::uint32_t* row, std::size_t k,
                                            const std::vector<typename GeomTraits::Point_3>& points,
-                                           const Fit_settings& settings, const Same_side_rows<GeomTraits>& same_side)
+                                           const Fit_settings& settings, const Same_side_rows<GeomTraits>& same_side,
+                                           const Models& models)
 {
   thread_local std::vector<std::uint32_t> scratch;
   std::size_t kept = k;
   const std::uint32_t* fitted = same_side(i, row, kept, scratch);
   // Too few left on its side for a jet: no curvature (as for collinear points).
   if (kept < settings.points_needed()) return Principal_curvatures<GeomTraits>();
-  return fit_jet_at<GeomTraits>(fitted, points, kept, settings);
+  return fit_jet_at<GeomTraits>(fitted, points, kept, settings, nullptr, models.fitter);
 }
 
 // Fits a jet at every point to its k nearest points on its sheet: from the
 // rows of `graph` when it holds k, otherwise found again and not stored (a
 // graph of k = 60 on a noisy cloud would take 240 bytes a point).  Normals
 // are left as the fits give them.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models>
 bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points, const Neighbor_graph<GeomTraits>& graph,
               std::size_t k, const Fit_settings& settings, const Same_side_rows<GeomTraits>& same_side,
-              Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out)
+              Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& out, const Models& models)
 {
   out.resize(points.size()); // every entry is written below
   k = std::min(k, points.size());
-  auto fit = [&](std::uint32_t i, const std::uint32_t* row) { out[i] = fit_point(i, row, k, points, settings, same_side); };
-  if (k > graph.k()) return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit);
+  auto fit = [&](std::uint32_t i, const std::uint32_t* row) {
+    out[i] = fit_point(i, row, k, points, settings, same_side, models);
+  };
+  if (k > graph.k())
+    return Neighbor_graph<GeomTraits>::template for_each_row<ConcurrencyTag>(points, k, progress, fit, models.search);
   for_each_block<ConcurrencyTag>(points.size(), 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end && progress.advance(); ++i) fit(std::uint32_t(i), graph.neighbors(i));
   });
@@ -309,14 +243,15 @@ bool fit_jets(const std::vector<typename GeomTraits::Point_3>& points, const Nei
 // Phase 1 once the scale is measured and `p` resolved: the jets of every
 // point, each with its local scale (Local_scale.h), the
 // normals oriented along those of `reference` or along the neighbour graph.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models>
 bool fit_local_jets(const std::vector<typename GeomTraits::Point_3>& points, const Neighbor_graph<GeomTraits>& graph,
                     const Detection_parameters& p, const std::vector<typename GeomTraits::Vector_3>* reference,
-                    Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+                    Progress& progress, std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                    const Models& models)
 {
   const Same_side_rows<GeomTraits> same_side(points, reference);
   if (!fit_jets<ConcurrencyTag>(points, graph, p.number_of_neighbors, Fit_settings::from(p), same_side, progress,
-                                curvatures))
+                                curvatures, models))
     return false;
   assign_local_scale<ConcurrencyTag>(points, graph, p, curvatures);
   orient_curvatures<ConcurrencyTag>(points, graph, reference, curvatures);
@@ -324,13 +259,15 @@ bool fit_local_jets(const std::vector<typename GeomTraits::Point_3>& points, con
 }
 
 // Phase 1 from the named parameters: the scale measured, the parameters
-// resolved from it by `resolve` (a call of resolve_lengths()), then the jets.
-// The progress covers [begin, end) of the run.
-template <class ConcurrencyTag, class GeomTraits, class Resolve>
+// resolved from it by `resolve` (a call of resolve_lengths()), then the jets,
+// with the search and the fitter of `models`.  The progress covers
+// [begin, end) of the run.
+template <class ConcurrencyTag, class GeomTraits, class Resolve, class Models = Estimation_models<>>
 bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points, bool adaptive,
                          const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
                          double begin, double end, Detection_parameters& p, const Resolve& resolve,
-                         std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+                         std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                         const Models& models = Models())
 {
   const std::size_t n = points.size();
   const double span = end - begin;
@@ -341,29 +278,29 @@ bool estimate_curvatures(const std::vector<typename GeomTraits::Point_3>& points
   const Same_side_rows<GeomTraits> same_side(points, reference);
   Neighbor_graph<GeomTraits> graph;
   run_together<ConcurrencyTag>(
-    [&] { measured = measure_scale<ConcurrencyTag>(points, adaptive, same_side, progress, graph, p); },
+    [&] { measured = measure_scale<ConcurrencyTag>(points, adaptive, same_side, progress, graph, p, models); },
     [&] { curvatures.resize(n); });
   if (!measured) return false;
   resolve(p);
   progress.start_step(n, begin + 0.3 * span, begin + 0.95 * span);
-  if (!fit_local_jets<ConcurrencyTag>(points, graph, p, reference, progress, curvatures))
+  if (!fit_local_jets<ConcurrencyTag>(points, graph, p, reference, progress, curvatures, models))
     return false;
   return progress.report(end);
 }
 
 // Phase 1 from resolved parameters: the graph of `p.scale_neighbors`, then
 // the jets, as estimate_curvatures() makes them.
-template <class ConcurrencyTag, class GeomTraits>
+template <class ConcurrencyTag, class GeomTraits, class Models = Estimation_models<>>
 bool fit_curvatures(const std::vector<typename GeomTraits::Point_3>& points, const Detection_parameters& p,
                     const std::vector<typename GeomTraits::Vector_3>* reference, Progress& progress,
-                    std::vector<Principal_curvatures<GeomTraits>>& curvatures)
+                    std::vector<Principal_curvatures<GeomTraits>>& curvatures, const Models& models = Models())
 {
   const std::size_t n = points.size();
   progress.start_step(n, 0.0, 0.3);
   Neighbor_graph<GeomTraits> graph;
-  if (!graph.template build<ConcurrencyTag>(points, p.scale_neighbors, progress)) return false;
+  if (!graph.template build<ConcurrencyTag>(points, p.scale_neighbors, progress, models.search)) return false;
   progress.start_step(n, 0.3, 0.95);
-  if (!fit_local_jets<ConcurrencyTag>(points, graph, p, reference, progress, curvatures))
+  if (!fit_local_jets<ConcurrencyTag>(points, graph, p, reference, progress, curvatures, models))
     return false;
   return progress.report(1.0);
 }
