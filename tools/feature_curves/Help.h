@@ -103,7 +103,8 @@ inline void help_outputs(Help_writer& h)
                          "(phase 2), red on a ridge or blue on a valley (within omega of a curve of the point's "
                          "type); also properties 'phase' (0 to 3) and 'feature_type' (0 none, 1 ridge, 2 valley)");
   h.row("--json FILE", "a summary: version, input, every parameter as used (and whether it was a default), "
-                       "scale, counts of each phase, times, outputs");
+                       "scale, counts of each phase, the curve graph (each junction's point, degree, kind and "
+                       "curves; each curve's end junctions, null for none), times, outputs");
   h.row("--binary", "write the PLY files in binary (little-endian) rather than ASCII");
   h.row("--config FILE", "the thesis' configuration file: key=value lines, '#' comments; keys file (INPUT "
                          "when none is given on the command line, relative to the working directory), "

@@ -1,6 +1,6 @@
 // The summary of a run as JSON (`--json`): the version, the input, every
 // parameter as the run used it and whether it was the default, the scale, the
-// counts of each phase and of the fit, the times, the outputs.
+// counts of each phase and of the fit, the curve graph, the times, the outputs.
 #ifndef FEATURE_CURVES_TOOL_SUMMARY_JSON_H
 #define FEATURE_CURVES_TOOL_SUMMARY_JSON_H
 
@@ -9,6 +9,7 @@
 #include "Options.h"
 #include "Types.h"
 
+#include <CGAL/Feature_curves/Feature_curve_graph.h>
 #include <CGAL/version.h>
 
 #include <ostream>
@@ -94,6 +95,51 @@ inline void write_counts(Json_writer& json, const Network& n, const Fitting& fit
   json.end_object();
 }
 
+inline const char* junction_kind_name(fc::Junction_kind kind)
+{
+  switch (kind) {
+  case fc::Junction_kind::CORNER: return "corner";
+  case fc::Junction_kind::T_JUNCTION: return "t_junction";
+  case fc::Junction_kind::CLOSING_POINT: return "closing_point";
+  }
+  return "unknown";
+}
+
+inline const char* incidence_name(fc::Junction_incidence_kind kind)
+{
+  switch (kind) {
+  case fc::Junction_incidence_kind::FRONT: return "front";
+  case fc::Junction_incidence_kind::BACK: return "back";
+  case fc::Junction_incidence_kind::THROUGH: return "through";
+  }
+  return "unknown";
+}
+
+// The graph of make_feature_curve_graph(): junctions and curves by index, in
+// the order of `counts`, `-o` and `--types`.
+inline void write_graph(Json_writer& json, const Network& n)
+{
+  const fc::Feature_curve_graph graph = fc::make_feature_curve_graph(n);
+  json.begin_object("graph").begin_array("junctions");
+  for (std::size_t j = 0; j < graph.junctions.size(); ++j) {
+    const fc::Feature_curve_graph::Junction& junction = graph.junctions[j];
+    json.begin_object(nullptr, true).value("id", j).triple("point", n.junctions[j])
+      .value("degree", junction.degree).value("kind", junction_kind_name(junction.kind)).begin_array("curves");
+    for (const fc::Junction_incidence& i : junction.curves)
+      json.begin_object().value("curve", i.curve).value("end", incidence_name(i.kind)).value("vertex", i.vertex)
+        .end_object();
+    json.end_array().end_object();
+  }
+  json.end_array().begin_array("curves");
+  for (std::size_t c = 0; c < graph.curve_ends.size(); ++c) {
+    json.begin_object(nullptr, true).value("id", c).value("type", type_name(n.types[c])).begin_array("ends");
+    for (const fc::Feature_curve_graph::Junction_id& end : graph.curve_ends[c])
+      end ? json.value(nullptr, *end) : json.null(nullptr);
+    json.end_array().end_object();
+  }
+  json.end_array().end_object();
+}
+
 inline void write_seconds(Json_writer& json, const fc::Detection_statistics& s, const Fitting& fitting,
                           double reading_seconds)
 {
@@ -125,6 +171,7 @@ inline void write_summary_json(std::ostream& os, const Options& options, const P
   json.begin_object("scale").value("average_spacing", s.parameters.average_spacing).value("noise", s.parameters.noise)
     .value("neighbor_radius", s.parameters.neighbor_radius).end_object();
   write_counts(json, d.network, fitting);
+  write_graph(json, d.network);
   write_seconds(json, s, fitting, reading_seconds);
   json.value("concurrency", options.sequential ? "sequential" : "parallel_if_available");
   json.begin_array("outputs");

@@ -334,6 +334,13 @@ feature_curves_cli_test(replaces_files 0 "${cube_curves}"
   ARGS cube.xyz -o ${out}/replaced.polylines.txt)
 feature_curves_file_test(replaces_files ${out}/replaced.polylines.txt "^[0-9]+ -?[0-9]")
 
+# The curve graph of the summary, on the cube: 8 corners of degree 3, 12
+# curves each ending at two of them, checked by check_graph_json.cmake.
+add_test(NAME feature_curves_cli_all_outputs_graph
+         COMMAND ${CMAKE_COMMAND} -DFILE=${out}/all.json -DJUNCTIONS=8 -DCURVES=12 -DDEGREE=3 -DKIND=corner
+                 -DFREE_ENDS=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_graph_json.cmake)
+set_tests_properties(feature_curves_cli_all_outputs_graph PROPERTIES FIXTURES_REQUIRED feature_curves_cli_all_outputs)
+
 # Parametric curves (--parametric, --parametric-polylines): on the cube, 12
 # lines meeting in 8 corners of degree 3; the JSON checked against its schema
 # by check_parametric_json.cmake (CMake's JSON parser), the sampled polylines

@@ -10,42 +10,7 @@
 # optional counts are then compared.
 cmake_minimum_required(VERSION 3.19)
 
-if(NOT DEFINED FILE OR NOT EXISTS "${FILE}")
-  message(FATAL_ERROR "check_parametric_json: no file '${FILE}'")
-endif()
-file(READ "${FILE}" text)
-set(problems "")
-
-# The value at a path, or a FATAL_ERROR naming the path.
-function(json_get out)
-  string(JSON value ERROR_VARIABLE error GET "${text}" ${ARGN})
-  if(error)
-    string(REPLACE ";" "." where "${ARGN}")
-    message(FATAL_ERROR "${FILE}: ${where}: ${error}")
-  endif()
-  set(${out} "${value}" PARENT_SCOPE)
-endfunction()
-
-function(json_type out)
-  string(JSON value ERROR_VARIABLE error TYPE "${text}" ${ARGN})
-  if(error)
-    set(value "MISSING")
-  endif()
-  set(${out} "${value}" PARENT_SCOPE)
-endfunction()
-
-function(json_length out)
-  string(JSON value ERROR_VARIABLE error LENGTH "${text}" ${ARGN})
-  if(error)
-    string(REPLACE ";" "." where "${ARGN}")
-    message(FATAL_ERROR "${FILE}: ${where}: ${error}")
-  endif()
-  set(${out} "${value}" PARENT_SCOPE)
-endfunction()
-
-macro(problem message)
-  list(APPEND problems "${message}")
-endmacro()
+include(${CMAKE_CURRENT_LIST_DIR}/json_checks.cmake)
 
 # A triple [x, y, z] of numbers, returned as "x y z" as written.
 function(json_triple out)
@@ -221,9 +186,6 @@ foreach(check SEGMENTS:segment_count LINES:count_line ARCS:count_arc CIRCLES:cou
   endif()
 endforeach()
 
-if(problems)
-  string(REPLACE ";" "\n  " shown "${problems}")
-  message(FATAL_ERROR "${FILE}:\n  ${shown}")
-endif()
+report_problems()
 message(STATUS "${FILE}: ${segment_count} segments (${count_line} lines, ${count_arc} arcs, "
                "${count_circle} circles, ${count_bspline} B-splines), ${junction_count} junctions")

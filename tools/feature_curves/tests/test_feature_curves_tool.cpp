@@ -14,6 +14,7 @@
 #include "Points_ply.h"
 #include "Progress_bar.h"
 #include "Render.h"
+#include "Summary_json.h"
 
 #include <gtest/gtest.h>
 
@@ -698,6 +699,52 @@ TEST(ParametricJson, EveryTypeWrittenAndReadBack)
   EXPECT_EQ(e["junctions"].size(), 0u);
   EXPECT_EQ(e["segments"].size(), 0u);
   EXPECT_EQ(empty.str().back(), '\n');
+}
+
+// A stem ending on the inside of a valley it passes, and a ridge apart: the
+// graph of the summary gives the T with the vertex the valley passes through,
+// the stem's end junction, and null for the ends at no junction.
+TEST(SummaryJson, GraphOfATAndAFreeCurve)
+{
+  Network net;
+  const Point_3 foot(0.1, 0, 0);
+  net.polylines = {{Point_3(-1, 0, 0), foot, Point_3(1, 0, 0)},
+                   {Point_3(0.1, 2, 0), Point_3(0.1, 1, 0), foot},
+                   {Point_3(5, 5, 5), Point_3(6, 5, 5)}};
+  net.types = {fc::Feature_type::VALLEY, fc::Feature_type::VALLEY, fc::Feature_type::RIDGE};
+  net.junctions = {foot};
+  std::ostringstream os;
+  Json_writer writer(os);
+  writer.begin_object();
+  summary_detail::write_graph(writer, net);
+  writer.end_object().finish();
+  const Json g = Json_reader::parse(os.str())["graph"];
+
+  ASSERT_EQ(g["junctions"].size(), 1u);
+  const Json& t = g["junctions"][0];
+  EXPECT_EQ(t["id"].text, "0");
+  expect_triple(t["point"], foot);
+  EXPECT_EQ(t["degree"].text, "3");
+  EXPECT_EQ(t["kind"].text, "t_junction");
+  ASSERT_EQ(t["curves"].size(), 2u);
+  EXPECT_EQ(t["curves"][0]["curve"].text, "0");
+  EXPECT_EQ(t["curves"][0]["end"].text, "through");
+  EXPECT_EQ(t["curves"][0]["vertex"].text, "1");
+  EXPECT_EQ(t["curves"][1]["curve"].text, "1");
+  EXPECT_EQ(t["curves"][1]["end"].text, "back");
+  EXPECT_EQ(t["curves"][1]["vertex"].text, "2");
+
+  ASSERT_EQ(g["curves"].size(), 3u);
+  const char* types[] = {"valley", "valley", "ridge"};
+  const Json::Kind front[] = {Json::NUL, Json::NUL, Json::NUL}, back[] = {Json::NUL, Json::NUMBER, Json::NUL};
+  for (std::size_t c = 0; c < 3; ++c) {
+    EXPECT_EQ(g["curves"][c]["id"].number, double(c));
+    EXPECT_EQ(g["curves"][c]["type"].text, types[c]);
+    ASSERT_EQ(g["curves"][c]["ends"].size(), 2u);
+    EXPECT_EQ(g["curves"][c]["ends"][0].kind, front[c]) << "curve " << c;
+    EXPECT_EQ(g["curves"][c]["ends"][1].kind, back[c]) << "curve " << c;
+  }
+  EXPECT_EQ(g["curves"][1]["ends"][1].text, "0");
 }
 
 // ---------------------------------------------------------------- progress bar
