@@ -1,11 +1,12 @@
 // The four phases one call at a time, as detect_feature_curves() chains them,
-// with the default parameters written out.  The user manual shows each phase
+// with the default parameters written out, then the graph of the curves.  The user manual shows each phase
 // from here; the pictures of its phases come from the files this writes.
 //   feature_curves_phase_by_phase [points.off|.xyz|.ply OUTPUT_PREFIX]
 // Without arguments it samples a cube and writes cube_grown.* and cube.*:
 // PREFIX_grown.polylines.txt and PREFIX_grown.types after phase 3,
 // PREFIX.polylines.txt and PREFIX.types after phase 4.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Feature_curves/Feature_curve_graph.h>
 #include <CGAL/Feature_curves/IO/write_polylines.h>
 #include <CGAL/Feature_curves/chain_feature_curves.h>
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
@@ -96,6 +97,16 @@ int main(int argc, char* argv[])
   //! [Phase 4]
   if (!write_curves(curves, prefix)) return EXIT_FAILURE;
 
+  //! [Graph]
+  // The graph of the curves: each junction's degree, kind and curves, and the
+  // junction at each end of each curve (none at a free end).
+  const FC::Feature_curve_graph graph = FC::make_feature_curve_graph(curves);
+  std::size_t corners = 0, free_ends = 0;
+  for (const FC::Feature_curve_graph::Junction& junction : graph.junctions)
+    corners += junction.kind == FC::Junction_kind::CORNER;
+  for (const auto& ends : graph.curve_ends) free_ends += !ends[0] + !ends[1];
+  //! [Graph]
+
   std::size_t number_of_candidates = 0, number_of_features = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     number_of_candidates += candidates[i] != FC::Feature_type::NONE;
@@ -103,7 +114,8 @@ int main(int argc, char* argv[])
   }
   std::cout << points.size() << " points, omega " << omega << ": " << number_of_candidates << " candidates, "
             << number_of_features << " feature points, " << grown << " grown polylines, " << curves.size()
-            << " curves and " << curves.junctions.size() << " junctions after chaining" << std::endl;
+            << " curves and " << curves.junctions.size() << " junctions after chaining (" << corners
+            << " corners), " << free_ends << " free curve ends" << std::endl;
   std::cout << "wrote " << prefix << "_grown.polylines.txt, " << prefix << ".polylines.txt and their .types"
             << std::endl;
   return grown > 0 && !curves.empty() ? EXIT_SUCCESS : EXIT_FAILURE;
