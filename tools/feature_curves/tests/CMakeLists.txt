@@ -340,6 +340,17 @@ add_test(NAME feature_curves_cli_all_outputs_graph
          COMMAND ${CMAKE_COMMAND} -DFILE=${out}/all.json -DJUNCTIONS=8 -DCURVES=12 -DDEGREE=3 -DKIND=corner
                  -DFREE_ENDS=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_graph_json.cmake)
 set_tests_properties(feature_curves_cli_all_outputs_graph PROPERTIES FIXTURES_REQUIRED feature_curves_cli_all_outputs)
+# On fandisk, where it is unpacked: the chainer splits the bar of a T, so
+# every junction is a corner, its T-junctions of degree 3.
+if(EXISTS ${FEATURE_CURVES_MODELS_DIR}/fandisk.off)
+  feature_curves_cli_test(fandisk_graph 0 "wrote +.*fandisk.json\n"
+    EXISTING ${out}/fandisk.json
+    ARGS ${FEATURE_CURVES_MODELS_DIR}/fandisk.off --json ${out}/fandisk.json)
+  add_test(NAME feature_curves_cli_fandisk_graph_check
+           COMMAND ${CMAKE_COMMAND} -DFILE=${out}/fandisk.json -DKIND=corner
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_graph_json.cmake)
+  set_tests_properties(feature_curves_cli_fandisk_graph_check PROPERTIES FIXTURES_REQUIRED feature_curves_cli_fandisk_graph)
+endif()
 
 # Parametric curves (--parametric, --parametric-polylines): on the cube, 12
 # lines meeting in 8 corners of degree 3; the JSON checked against its schema

@@ -6,7 +6,7 @@
 # degree is its curve ends plus twice the curves passing through, and its kind
 # agrees with them; each end a junction lists names that junction in the
 # curve's "ends", and each junction a curve's "ends" names lists that end;
-# the number of curves is that of "counts".  The optional figures are then
+# the numbers of curves and junctions are those of "counts".  The optional figures are then
 # compared: every junction of degree DEGREE and kind KIND, FREE_ENDS curve ends
 # at no junction.
 cmake_minimum_required(VERSION 3.19)
@@ -76,10 +76,13 @@ endif()
 
 # Curves: each end at a junction is listed there, and each listed end is named.
 json_length(curve_count graph curves)
-json_get(counted counts curves)
-if(NOT curve_count EQUAL counted)
-  problem("${curve_count} curves in the graph, ${counted} in counts")
-endif()
+foreach(what curves junctions)
+  json_get(counted counts ${what})
+  json_length(listed graph ${what})
+  if(NOT listed EQUAL counted)
+    problem("${listed} ${what} in the graph, ${counted} in counts")
+  endif()
+endforeach()
 set(free_ends 0)
 set(named_ends "")
 if(curve_count GREATER 0)
