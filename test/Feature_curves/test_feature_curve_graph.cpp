@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <utility>
 #include <vector>
@@ -215,7 +216,7 @@ TEST(FeatureCurveGraph, EndOneUlpAwayIsNotAtTheJunction)
 // The empty network has the empty graph; networks that are no graph are
 // refused: a junction no curve meets, one with a lone end, one with two ends
 // of two curves, one that curves only pass through, two junctions at one
-// point, a curve of one vertex.
+// point, a curve of one vertex, a junction that is not a point.
 TEST(FeatureCurveGraph, EmptyNetworkHasAnEmptyGraphAndBadNetworksAreRefused)
 {
   const Graph empty = FC::make_feature_curve_graph(Network());
@@ -231,6 +232,9 @@ TEST(FeatureCurveGraph, EmptyNetworkHasAnEmptyGraphAndBadNetworksAreRefused)
   EXPECT_THROW(FC::make_feature_curve_graph(with_junctions({bar, upright}, {origin})), FC::Invalid_input_error);
   EXPECT_THROW(FC::make_feature_curve_graph(with_junctions(star(3), {origin, origin})), FC::Invalid_input_error);
   EXPECT_THROW(FC::make_feature_curve_graph(with_junctions({bar, Polyline{origin}}, {})), FC::Invalid_input_error);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(FC::make_feature_curve_graph(with_junctions(star(3), {origin, Point_3(nan, 0, 0)})),
+               FC::Invalid_input_error);
 }
 
 // The cube of detect_feature_curves(): its graph is the cube's, 8 corners of

@@ -6,6 +6,7 @@
 
 #include <CGAL/Feature_curves/Feature_curve_network.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/internal/Input_points.h>
 #include <CGAL/Feature_curves/internal/chaining/Polylines.h>
 
 #include <algorithm>
@@ -95,13 +96,19 @@ namespace graph {
 
 typedef chaining::Point_key Point_key;
 
-// The junctions sorted by their coordinates, to find one in logarithmic time.
+// The junctions sorted by their coordinates, to find one in logarithmic time
+// (a non-finite coordinate, which no curve end can match and no order can
+// sort, is refused).
 template <class GeomTraits>
 std::vector<std::pair<Point_key, std::size_t>> sorted_junctions(const Feature_curve_network<GeomTraits>& network)
 {
   std::vector<std::pair<Point_key, std::size_t>> sorted;
-  for (std::size_t j = 0; j < network.junctions.size(); ++j)
+  for (std::size_t j = 0; j < network.junctions.size(); ++j) {
+    if (!is_finite_point(network.junctions[j]))
+      throw Invalid_input_error("make_feature_curve_graph: junction " + std::to_string(j) +
+                                " has a non-finite coordinate");
     sorted.emplace_back(chaining::point_key(network.junctions[j]), j);
+  }
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t i = 1; i < sorted.size(); ++i)
     if (sorted[i].first == sorted[i - 1].first)
@@ -174,7 +181,8 @@ void classify(Feature_curve_graph::Junction& junction, std::size_t j, const std:
   `junctions` are read
   \returns the graph; empty for a network with no curve and no junction
   \throws Invalid_input_error when a curve has fewer than two vertices, when
-  two junctions are the same point, or when a junction is of none of the
+  a junction has a non-finite coordinate or two junctions are the same
+  point, or when a junction is of none of the
   three kinds (no curve meets it, a lone curve end, two curves ending there
   and nothing else, curves that only pass through).
 */
