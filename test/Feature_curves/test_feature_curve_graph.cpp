@@ -5,14 +5,19 @@
 #include <CGAL/Feature_curves/Feature_curve_graph.h>
 #include <CGAL/Feature_curves/chain_feature_curves.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
+#include <CGAL/IO/read_points.h>
 
 #include "feature_shapes.h"
+#include "models.h"
 #include "synthetic_shapes.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
+#include <string>
 #include <limits>
 #include <set>
 #include <utility>
@@ -85,6 +90,27 @@ std::vector<Polyline> star(std::size_t n)
     curves.push_back(p);
   }
   return curves;
+}
+
+// The graph of a network of the detection: consistent, every junction a
+// corner (the chainer splits the bar of a T), and every curve end that shares
+// its point with two or more other ends (counted independently, by
+// coordinates) at a junction, every other end at none.
+void expect_graph_of_detection(const Network& net)
+{
+  const Graph g = FC::make_feature_curve_graph(net);
+  expect_consistent(net, g);
+  for (std::size_t j = 0; j < g.junctions.size(); ++j) {
+    EXPECT_EQ(g.junctions[j].kind, FC::Junction_kind::CORNER) << "junction " << j;
+    EXPECT_GE(g.junctions[j].degree, 3u) << "junction " << j;
+  }
+  std::map<std::array<double, 3>, std::size_t> ends_at;
+  auto key = [](const Point_3& p) { return std::array<double, 3>{p.x(), p.y(), p.z()}; };
+  for (const Polyline& p : net.polylines) ++ends_at[key(p.front())], ++ends_at[key(p.back())];
+  for (std::size_t c = 0; c < net.polylines.size(); ++c) {
+    EXPECT_EQ(bool(g.curve_ends[c][0]), ends_at[key(net.polylines[c].front())] >= 3) << "curve " << c;
+    EXPECT_EQ(bool(g.curve_ends[c][1]), ends_at[key(net.polylines[c].back())] >= 3) << "curve " << c;
+  }
 }
 
 } // namespace
@@ -272,4 +298,22 @@ TEST(FeatureCurveGraph, CubeHasEightCornersOfDegreeThreeJoinedByItsTwelveEdges)
     edges.insert(std::minmax(a, b));
   }
   EXPECT_EQ(edges.size(), 12u);
+}
+
+// The graph of noisy cubes and of fandisk (its T-junctions among them), where
+// the curves stop short of some corners and free ends appear.
+TEST(FeatureCurveGraph, DetectedNetworksUnderNoiseAndFandiskKeepTheInvariants)
+{
+  for (const double noise : {0.003, 0.006}) {
+    SCOPED_TRACE(noise);
+    expect_graph_of_detection(FC::detect_feature_curves(sample_cube(30000, 1.0, noise, 42)));
+  }
+  const std::string file = model_path("fandisk.off");
+  FEATURE_CURVES_NEED_MODEL(file);
+  std::vector<Point_3> points;
+  ASSERT_TRUE(CGAL::IO::read_points(file, std::back_inserter(points)));
+  const Network fandisk = FC::detect_feature_curves(points);
+  EXPECT_GT(fandisk.statistics.t_junctions, 0u);
+  EXPECT_GT(fandisk.junctions.size(), 0u);
+  expect_graph_of_detection(fandisk);
 }
