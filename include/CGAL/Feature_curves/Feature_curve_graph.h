@@ -65,11 +65,12 @@ struct Junction_incidence
   that a stem meets, so that their T-junctions are ends of all three curves:
   in their networks every junction is a `CORNER` (of degree 3 at a
   T-junction), and `T_JUNCTION` and `CLOSING_POINT` come from networks built
-  otherwise.
+  otherwise.  Their junctions are the points where three or more curve ends
+  meet, so a closed curve that meets no other is at no junction.
 */
 struct Feature_curve_graph
 {
-  /// No junction at that end of a curve.
+  /// The index of a junction, or `std::nullopt` for a curve end at none.
   typedef std::optional<std::size_t> Junction_id;
 
   /// One junction.

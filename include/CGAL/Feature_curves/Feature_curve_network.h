@@ -37,7 +37,8 @@ struct Detection_statistics
   where three creases meet) share the identical point as an end point, and
   `junctions` lists the points where three or more curve ends meet.  A closed
   curve has `front() == back()`, and brings two ends to that point: a curve
-  ending there makes a junction with it.
+  ending there makes a junction with it.  `make_feature_curve_graph()` gives
+  the curves at each junction and the junctions at each curve's ends.
 */
 template <class GeomTraits>
 struct Feature_curve_network
