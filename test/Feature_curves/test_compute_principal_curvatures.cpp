@@ -692,10 +692,11 @@ TEST(ComputePrincipalCurvatures, NormalMapKeepsTheFitsOnTheirSideOfAThinWall)
 }
 
 // A plane sampled twice as densely on one side of x = 0 as on the other:
-// each point's local scale is the spacing of its own side over the average
-// spacing of the cloud (each side's spacing measured on that side alone by
-// CGAL::compute_average_spacing), within 10%, away from the seam; with a
-// given neighbor_radius it is 1 everywhere.
+// away from the seam, the local scale of the dense side (four fifths of the
+// points, so the typical spacing) is 1, and that of the sparse side is the
+// ratio of the two sides' spacings (each measured on that side alone by
+// CGAL::compute_average_spacing), within 10%; with a given neighbor_radius
+// it is 1 everywhere.
 TEST(ComputePrincipalCurvatures, LocalScaleFollowsTheDensity)
 {
   const double h = 0.01;
@@ -708,7 +709,6 @@ TEST(ComputePrincipalCurvatures, LocalScaleFollowsTheDensity)
     if (p.x() >= 0) right.push_back(p);
   std::vector<Point_3> points = left;
   points.insert(points.end(), right.begin(), right.end());
-  const double s = CGAL::compute_average_spacing<CGAL::Sequential_tag>(points, 6);
   const double s_left = CGAL::compute_average_spacing<CGAL::Sequential_tag>(left, 6);
   const double s_right = CGAL::compute_average_spacing<CGAL::Sequential_tag>(right, 6);
   const auto c = FC::compute_principal_curvatures<CGAL::Sequential_tag>(points);
@@ -725,12 +725,13 @@ TEST(ComputePrincipalCurvatures, LocalScaleFollowsTheDensity)
   };
   ASSERT_GT(on_left.size(), 100u);
   ASSERT_GT(on_right.size(), 100u);
-  std::cout << "local scale: left " << median(on_left) << " (expected " << s_left / s << "), right "
-            << median(on_right) << " (expected " << s_right / s << ")" << std::endl;
-  EXPECT_NEAR(median(on_left), s_left / s, 0.1 * s_left / s);
-  EXPECT_NEAR(median(on_right), s_right / s, 0.1 * s_right / s);
-  for (double v : on_left) EXPECT_NEAR(v, s_left / s, 0.25 * s_left / s);
-  for (double v : on_right) EXPECT_NEAR(v, s_right / s, 0.25 * s_right / s);
+  const double ratio = s_right / s_left;
+  std::cout << "local scale: left " << median(on_left) << " (expected 1), right " << median(on_right)
+            << " (expected " << ratio << ")" << std::endl;
+  EXPECT_NEAR(median(on_left), 1.0, 0.1);
+  EXPECT_NEAR(median(on_right), ratio, 0.1 * ratio);
+  for (double v : on_left) EXPECT_NEAR(v, 1.0, 0.25);
+  for (double v : on_right) EXPECT_NEAR(v, ratio, 0.25 * ratio);
 
   const auto fixed = FC::compute_principal_curvatures<CGAL::Sequential_tag>(points, CGAL::parameters::neighbor_radius(5 * h));
   for (const Curvatures& f : fixed) EXPECT_EQ(f.local_scale, 1.0);

@@ -56,7 +56,7 @@ struct Detection_parameters
   /// Whether phase 1 measures each point's local scale
   /// (`Principal_curvatures::local_scale`), which then scales omega, delta
   /// and the curvature thresholds at the point: the values above are those
-  /// at the average spacing.  `false` when `neighbor_radius` was given: the
+  /// at the typical (median) spacing of the cloud.  `false` when `neighbor_radius` was given: the
   /// lengths are then the same everywhere.
   bool local_scale = true;
 };

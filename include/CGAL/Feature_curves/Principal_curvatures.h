@@ -44,8 +44,8 @@ struct Principal_curvatures
   Vector_3 normal = Vector_3(0, 0, 0); ///< unit normal, consistently oriented
   /// Whether the fit succeeded; `false` for a degenerate neighbourhood.
   bool valid = false;
-  /// The spacing of the cloud around this point over its average spacing
-  /// (1 when `neighbor_radius` is given): phases 2 to 4 multiply omega and
+  /// The spacing of the cloud around this point over the typical (median)
+  /// spacing of the cloud (1 when `neighbor_radius` is given): phases 2 to 4 multiply omega and
   /// delta by it and divide the curvature thresholds by it, so that each
   /// point is treated at the scale of its own neighbourhood.
   FT local_scale = FT(1);

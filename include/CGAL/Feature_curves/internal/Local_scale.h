@@ -7,7 +7,7 @@
 // distances to its six nearest over seven, as CGAL::compute_average_spacing
 // counts it), taken twice (over the two-ring): it follows a density that
 // changes across the cloud, and not the jitter of one point's neighbours.
-// Its ratio to the average spacing s scales the lengths of phases 2 to 4 at
+// Its ratio to the median of the local spacings scales the lengths of phases 2 to 4 at
 // the point (omega, delta) and the curvature thresholds (which go as
 // 1 / omega): the rules of Default_parameters with the local spacing.
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_LOCAL_SCALE_H
@@ -77,19 +77,25 @@ std::vector<double> local_spacings(const std::vector<typename GeomTraits::Point_
 }
 
 // The local scale of every point, into curvatures[i].local_scale: its local
-// spacing over the average spacing (1 everywhere when the user fixed omega).
+// spacing over the median local spacing of the cloud (1 everywhere when the
+// user fixed omega).  The median, not the average spacing: per-point
+// spacings are skewed (a few sparse points raise the mean), and over the
+// average a cloud of even density would be read at about 0.9 of its scale.
 template <class ConcurrencyTag, class GeomTraits, class Curvatures>
 void assign_local_scale(const std::vector<typename GeomTraits::Point_3>& points,
                         const Neighbor_graph<GeomTraits>& graph, const Detection_parameters& p,
                         Curvatures& curvatures)
 {
-  if (!p.local_scale || !(p.average_spacing > 0)) return;
+  if (!p.local_scale || points.empty()) return;
   const std::vector<double> spacing = local_spacings<ConcurrencyTag>(points, graph);
+  std::vector<double> sorted = spacing;
+  const double typical = median_of(sorted);
+  if (!(typical > 0)) return;
   for_each_block<ConcurrencyTag>(spacing.size(), 4096, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
       if (spacing[i] > 0)
         curvatures[i].local_scale = std::min(Local_scale_rules::largest,
-                                             std::max(1 / Local_scale_rules::largest, spacing[i] / p.average_spacing));
+                                             std::max(1 / Local_scale_rules::largest, spacing[i] / typical));
   });
 }
 
