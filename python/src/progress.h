@@ -3,10 +3,12 @@
 //
 // The library calls its callback from whichever thread runs the work (TBB's
 // workers with Parallel_tag), where no Python code may run.  So the call runs
-// in a thread of its own; its callback only stores the advancement and
-// returns whether to go on.  The calling thread waits with the GIL released,
-// waking every few milliseconds to call the Python callback with the latest
-// advancement and to run Python's signal handlers (PyErr_CheckSignals).  A
+// in a thread of its own; its callback only stores the advancement, wakes
+// the calling thread and returns whether to go on.  The calling thread waits
+// with the GIL released, woken by each new advancement (so that a short run
+// still hears the callback's answer before it ends) and every few
+// milliseconds, to call the Python callback with the latest advancement and
+// to run Python's signal handlers (PyErr_CheckSignals).  A
 // callback returning False, or raising, and a KeyboardInterrupt all set the
 // flag that makes the library's callback return false: the library then
 // stops at its next check, and the call returns its interrupted result or
@@ -40,7 +42,13 @@ public:
   std::function<bool(double)> library_callback()
   {
     return [this](double advancement) {
-      m_advancement.store(advancement, std::memory_order_relaxed);
+      {
+        // Under the lock, so that the wake-up cannot fall between the calling
+        // thread's check of the advancement and its wait.
+        std::lock_guard<std::mutex> lock(m_mutex);
+        m_advancement.store(advancement, std::memory_order_relaxed);
+      }
+      m_wake.notify_one();
       return !m_stop.load(std::memory_order_relaxed);
     };
   }
@@ -55,24 +63,26 @@ public:
     std::optional<Result> result;
     std::exception_ptr failure;
     bool finished = false;
-    std::mutex mutex;
-    std::condition_variable done;
     const std::function<bool(double)> callback = library_callback();
+    const bool reporting = !m_callback.is_none(); // else only the signals are polled
     std::thread worker([&] {
       try {
         result.emplace(work(callback));
       } catch (...) {
         failure = std::current_exception();
       }
-      std::lock_guard<std::mutex> lock(mutex);
+      std::lock_guard<std::mutex> lock(m_mutex);
       finished = true;
-      done.notify_one();
+      m_wake.notify_one();
     });
     for (bool over = false; !over;) {
       {
         py::gil_scoped_release release;
-        std::unique_lock<std::mutex> lock(mutex);
-        over = done.wait_for(lock, std::chrono::milliseconds(m_poll_milliseconds), [&] { return finished; });
+        std::unique_lock<std::mutex> lock(m_mutex);
+        m_wake.wait_for(lock, std::chrono::milliseconds(m_poll_milliseconds), [&] {
+          return finished || (reporting && !m_stop.load() && m_advancement.load(std::memory_order_relaxed) != m_reported);
+        });
+        over = finished;
       }
       poll();
     }
@@ -115,6 +125,8 @@ private:
   py::object m_callback;
   std::atomic<double> m_advancement{-1.0};
   std::atomic<bool> m_stop{false};
+  std::mutex m_mutex;            // guards the wake-ups of the calling thread
+  std::condition_variable m_wake; // a new advancement, or the end of the run
   double m_reported = -1.0;
   std::optional<py::error_already_set> m_error;
   int m_poll_milliseconds = 10;
