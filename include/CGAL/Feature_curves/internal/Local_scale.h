@@ -49,17 +49,9 @@ template <class ConcurrencyTag, class GeomTraits>
 std::vector<double> local_spacings(const std::vector<typename GeomTraits::Point_3>& points,
                                    const Neighbor_graph<GeomTraits>& graph)
 {
-  const std::size_t n = points.size(), nearest = std::min<std::size_t>(6, graph.k() - 1);
-  std::vector<double> own(n, 0.0), spacing(n, 0.0);
-  if (nearest == 0) return spacing;
-  for_each_block<ConcurrencyTag>(n, 4096, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      double sum = 0;
-      for (std::size_t j = 1; j <= nearest; ++j)
-        sum += std::sqrt(CGAL::to_double((points[i] - points[graph.neighbors(i)[j]]).squared_length()));
-      own[i] = sum / double(nearest + 1);
-    }
-  });
+  const std::size_t n = points.size();
+  std::vector<double> own = graph.template spacing_terms<ConcurrencyTag>(points), spacing(n, 0.0);
+  if (graph.k() < 2) return spacing;
   // The median over the row, twice: over the two-ring of the point.
   const int passes = Local_scale_rules::spacing_passes;
   for (int pass = 0; pass < passes; ++pass) {

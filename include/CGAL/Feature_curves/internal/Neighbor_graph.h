@@ -82,9 +82,21 @@ public:
   template <class ConcurrencyTag = CGAL::Sequential_tag>
   FT average_spacing(const std::vector<Point_3>& points, std::size_t count = 6) const
   {
-    count = std::min(count, m_k - 1);
-    if (count < 1) return FT(0);
-    Uninitialized_vector<double> terms(size());
+    if (m_k < 2 || count < 1) return FT(0);
+    const std::vector<double> terms = spacing_terms<ConcurrencyTag>(points, count);
+    double sum = 0;
+    for (double t : terms) sum += t;
+    return FT(sum / double(size()));
+  }
+
+  // Each point's term of the average spacing: the sum of its distances to its
+  // `count` nearest neighbours over count + 1 (zeros when the rows hold none).
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  std::vector<double> spacing_terms(const std::vector<Point_3>& points, std::size_t count = 6) const
+  {
+    count = m_k > 0 ? std::min(count, m_k - 1) : 0;
+    std::vector<double> terms(size(), 0.0);
+    if (count < 1) return terms;
     for_each_block<ConcurrencyTag>(size(), 4096, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
         double row = 0;
@@ -93,9 +105,7 @@ public:
         terms[i] = row / double(count + 1);
       }
     });
-    double sum = 0;
-    for (double t : terms) sum += t;
-    return FT(sum / double(size()));
+    return terms;
   }
 
 private:
