@@ -18,7 +18,7 @@ set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/feature_curves)
 # src/parametric.cpp the fitter; the others hold the bindings.
 pybind11_add_module(feature_curves_python MODULE NO_EXTRAS
   src/library.cpp src/parametric.cpp src/io.cpp src/module.cpp src/parameters.cpp src/arrays.cpp src/detect.cpp
-  src/phases.cpp)
+  src/phases.cpp src/graph.cpp)
 set_target_properties(feature_curves_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 # The tool's readers and writers serve read_points() and Network.write().
 target_include_directories(feature_curves_python PRIVATE ${PROJECT_SOURCE_DIR}/tools/feature_curves)

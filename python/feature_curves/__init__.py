@@ -15,10 +15,12 @@ parameters of a cloud as numbers (a DetectionParameters), and each phase is
 also a function of its own that takes them (compute_principal_curvatures,
 select_feature_candidates, filter_feature_candidates, grow_feature_curves,
 chain_feature_curves): called one after the other, they give exactly what
-detect() gives.  chain_polylines() chains polylines alone, and
-fit_parametric() fits lines, arcs and B-splines to the curves.  The C++ runs
-with the GIL released; a callback gets the progress on the calling thread,
-and Ctrl-C stops the run (KeyboardInterrupt).
+detect() gives.  Network.graph() makes the graph of the curves explicit
+(each junction's degree, kind and curves, each curve's end junctions).
+chain_polylines() chains polylines alone, and fit_parametric() fits lines,
+arcs and B-splines to the curves.  The C++ runs with the GIL released; a
+callback gets the progress on the calling thread, and Ctrl-C stops the run
+(KeyboardInterrupt).
 """
 
 from . import _core
@@ -26,13 +28,14 @@ from ._api import (chain_feature_curves, chain_polylines, compute_principal_curv
                    filter_feature_candidates, fit_parametric, from_open3d, grow_feature_curves, keywords, read_points,
                    read_polylines, resolve_detection_parameters, select_feature_candidates)
 from ._core import GrowingSphereNeighborhood, InputError, OrientedEllipsoidNeighborhood, OutputError
-from ._results import (DetectionParameters, FeatureType, Network, ParametricNetwork, ParametricType, PointResults,
-                       PrincipalCurvatures)
+from ._results import (CurveGraph, DetectionParameters, FeatureType, IncidenceKind, JunctionKind, Network,
+                       ParametricNetwork, ParametricType, PointResults, PrincipalCurvatures)
 
 __version__ = _core.__version__
 
 __all__ = ["detect", "resolve_detection_parameters", "compute_principal_curvatures", "select_feature_candidates",
            "filter_feature_candidates", "grow_feature_curves", "chain_feature_curves", "chain_polylines",
            "fit_parametric", "read_points", "read_polylines", "from_open3d", "keywords", "DetectionParameters",
-           "Network", "ParametricNetwork", "PrincipalCurvatures", "PointResults", "FeatureType", "ParametricType",
-           "OrientedEllipsoidNeighborhood", "GrowingSphereNeighborhood", "InputError", "OutputError"]
+           "Network", "CurveGraph", "ParametricNetwork", "PrincipalCurvatures", "PointResults", "FeatureType",
+           "ParametricType", "JunctionKind", "IncidenceKind", "OrientedEllipsoidNeighborhood",
+           "GrowingSphereNeighborhood", "InputError", "OutputError"]

@@ -1,5 +1,5 @@
-"""The result classes: DetectionParameters, Network, PrincipalCurvatures,
-PointResults, ParametricNetwork."""
+"""The result classes: DetectionParameters, Network, CurveGraph,
+PrincipalCurvatures, PointResults, ParametricNetwork."""
 
 import dataclasses
 import enum
@@ -10,8 +10,8 @@ import numpy as np
 
 from . import _core
 
-__all__ = ["FeatureType", "ParametricType", "DetectionParameters", "PrincipalCurvatures", "PointResults", "Network",
-           "ParametricNetwork"]
+__all__ = ["FeatureType", "ParametricType", "JunctionKind", "IncidenceKind", "DetectionParameters",
+           "PrincipalCurvatures", "PointResults", "Network", "CurveGraph", "ParametricNetwork"]
 
 
 class FeatureType(enum.IntEnum):
@@ -28,6 +28,22 @@ class ParametricType(enum.IntEnum):
     LINE = _core.parametric_type_values["LINE"]
     CIRCULAR_ARC = _core.parametric_type_values["CIRCULAR_ARC"]
     CUBIC_BSPLINE = _core.parametric_type_values["CUBIC_BSPLINE"]
+
+
+class JunctionKind(enum.IntEnum):
+    """The kind of a junction of a CurveGraph, as its uint8 array holds it (the C++ Junction_kind)."""
+
+    CORNER = _core.junction_kind_values["CORNER"]  #: three or more curve ends, no curve passing through
+    T_JUNCTION = _core.junction_kind_values["T_JUNCTION"]  #: curve ends and a curve passing through
+    CLOSING_POINT = _core.junction_kind_values["CLOSING_POINT"]  #: the two ends of one closed curve, nothing else
+
+
+class IncidenceKind(enum.IntEnum):
+    """How a curve meets a junction (the C++ Junction_incidence_kind)."""
+
+    FRONT = _core.incidence_kind_values["FRONT"]  #: by its first vertex
+    BACK = _core.incidence_kind_values["BACK"]  #: by its last vertex
+    THROUGH = _core.incidence_kind_values["THROUGH"]  #: by a vertex in between: the curve passes through
 
 
 _TYPE_NAMES = {FeatureType.NONE: "none", FeatureType.RIDGE: "ridge", FeatureType.VALLEY: "valley"}
@@ -222,6 +238,28 @@ class Network:
         for the first vertex and -1 for the last."""
         return [(int(c), 0 if e == 0 else -1) for c, e in zip(*np.nonzero(self.ends == junction))]
 
+    def graph(self):
+        """The graph of the curves as they are now
+        (CGAL::Feature_curves::make_feature_curve_graph()): each junction's
+        degree, kind and the curves that meet it, each curve's end junctions.
+        A curve meets a junction where one of its vertices has exactly the
+        junction's coordinates.
+
+        Returns
+        -------
+        CurveGraph
+
+        Raises
+        ------
+        ValueError
+            With the library's message, for a network that is no graph: a
+            junction that no curve meets, or where a lone end, the ends of two
+            curves only, or only curves passing through meet; two junctions
+            at one point; a curve of fewer than two vertices.
+        """
+        d = _core.curve_graph(self.polylines, self.types, self.junctions)
+        return CurveGraph(self.junctions.copy(), d["degrees"], d["kinds"], d["curves"], d["curve_ends"])
+
     def __len__(self):
         return len(self.polylines)
 
@@ -264,6 +302,56 @@ class Network:
         line_set.lines = o3d.utility.Vector2iVector(np.asarray(lines, dtype=np.int32).reshape(-1, 2))
         line_set.colors = o3d.utility.Vector3dVector(np.asarray(colors, dtype=np.float64).reshape(-1, 3))
         return line_set
+
+
+_KIND_NAMES = {JunctionKind.CORNER: "corner", JunctionKind.T_JUNCTION: "t_junction",
+               JunctionKind.CLOSING_POINT: "closing_point"}
+
+
+class CurveGraph:
+    """The graph of a Network, as Network.graph() makes it
+    (CGAL::Feature_curves::make_feature_curve_graph()): junction j is
+    ``network.junctions[j]``, curve c is ``network.polylines[c]``.
+
+    The degree of a junction counts the curve branches that leave it: one
+    per curve end there (a closed curve closing there brings two), two per
+    curve passing through.  In the networks of detect() and
+    chain_feature_curves() every junction is a CORNER (the chainer splits the
+    curve that the stem of a T meets, which makes a corner of degree 3);
+    T_JUNCTION and CLOSING_POINT come from networks made otherwise.
+
+    Attributes
+    ----------
+    junctions : (j, 3) float64, the junction points (those of the network).
+    degrees : (j,) int64, the degree of each junction.
+    kinds : (j,) uint8, the JunctionKind of each (``kind_names``: the words
+        of the tool's ``--json``, 'corner', 't_junction', 'closing_point').
+    curves : list of j (k, 3) int64 arrays, the curves meeting each junction,
+        one row each: the curve's index, the index of its vertex at the
+        junction (0 for FRONT, the last for BACK) and the IncidenceKind; in
+        the order of the curves, along each in the order of its vertices.
+    curve_ends : (m, 2) int64, the junction at the first and at the last
+        vertex of each curve, -1 for a free end (``Network.ends``, here from
+        the C++ graph).
+    """
+
+    def __init__(self, junctions, degrees, kinds, curves, curve_ends):
+        self.junctions = _rows(junctions, name="junctions")
+        self.degrees = np.asarray(degrees, dtype=np.int64).reshape(-1)
+        self.kinds = np.asarray(kinds, dtype=np.uint8).reshape(-1)
+        self.curves = [np.asarray(c, dtype=np.int64).reshape(-1, 3) for c in curves]
+        self.curve_ends = np.asarray(curve_ends, dtype=np.int64).reshape(-1, 2)
+
+    @property
+    def kind_names(self):
+        """'corner', 't_junction' or 'closing_point' for each junction."""
+        return [_KIND_NAMES[JunctionKind(k)] for k in self.kinds]
+
+    def __repr__(self):
+        counts = [int(np.count_nonzero(self.kinds == k)) for k in JunctionKind]
+        free = int(np.count_nonzero(self.curve_ends < 0))
+        return (f"CurveGraph({len(self.junctions)} junctions: {counts[0]} corners, {counts[1]} T-junctions, "
+                f"{counts[2]} closing points; {len(self.curve_ends)} curves, {free} free ends)")
 
 
 _PARAMETRIC_FORMATS = {".json": "json", ".polylines.txt": "sampled", ".txt": "sampled", ".ply": "sampled",

@@ -40,6 +40,7 @@ PYBIND11_MODULE(_core, m)
   fcpy::bind_phases(m);
   fcpy::bind_parametric(m);
   fcpy::bind_io(m);
+  fcpy::bind_graph(m);
   m.def("detect", &fcpy::detect, py::arg("points"), py::arg("normals"), py::arg("policy"), py::arg("callback"),
         py::arg("per_point"), py::arg("parameters"));
 }

@@ -1,6 +1,7 @@
 // The bindings of the module besides detect(): resolve_detection_parameters()
 // and the phases (phases.cpp), fit_parametric() and its result
-// (parametric.cpp), the readers and writers (io.cpp).
+// (parametric.cpp), the readers and writers (io.cpp), the graph of the
+// curves (graph.cpp).
 #ifndef FEATURE_CURVES_PYTHON_PHASES_H
 #define FEATURE_CURVES_PYTHON_PHASES_H
 
@@ -23,6 +24,7 @@ Chosen_neighborhood read_policy(const py::object& policy);
 void bind_phases(py::module_& m);
 void bind_parametric(py::module_& m);
 void bind_io(py::module_& m);
+void bind_graph(py::module_& m);
 
 } // namespace feature_curves_python
 
