@@ -36,6 +36,17 @@ print(f"{s['input_points']} points, spacing {used.average_spacing:.4g}, {s['cand
 print("seconds per phase:", s["phase_seconds"])
 ## [Graph]
 
+## [CurveGraph]
+graph = network.graph()  # CGAL::Feature_curves::make_feature_curve_graph()
+print(graph)  # CurveGraph(7 junctions: 7 corners, 0 T-junctions, 0 closing points; 20 curves, 16 free ends)
+for j, point in enumerate(graph.junctions):
+    for curve, vertex, incidence in graph.curves[j]:  # incidence: fc.IncidenceKind FRONT, BACK or THROUGH
+        assert network.polylines[curve][vertex].tolist() == point.tolist()
+assert graph.kind_names == ["corner"] * len(graph.junctions)  # detect() splits the bar of a T
+assert graph.degrees.sum() == np.count_nonzero(graph.curve_ends >= 0)  # no curve passes through
+assert (graph.curve_ends == network.ends).all()  # per curve: the junction at each end, -1 for none
+## [CurveGraph]
+
 ## [Keywords]
 # Every named parameter of detect_feature_curves() is a keyword of the same name;
 # None (the default of those that follow the data) means the library's default.

@@ -41,6 +41,8 @@ def test_the_quickstart_runs(tmp_path, models_dir):
     lines = done.stdout.splitlines()
     assert re.fullmatch(r"Network\(\d+ curves: \d+ ridges, \d+ valleys; \d+ junctions\)", lines[0])
     assert "Feature_curves: ridge_threshold must be positive (+infinity: no ridges), got -1" in lines
+    assert any(re.fullmatch(r"CurveGraph\((\d+) junctions: \1 corners, 0 T-junctions, 0 closing points; \d+ curves, "
+                            r"\d+ free ends\)", line) for line in lines)
     assert any(line.startswith("ParametricNetwork(") for line in lines)
     for name in ("fandisk.ply", "fandisk.polylines.txt", "fandisk.parametric.json"):
         assert (tmp_path / name).stat().st_size > 0, name
