@@ -17,7 +17,7 @@ model = sys.argv[1] if len(sys.argv) > 1 else "build/models/fandisk.off"
 out = sys.argv[2] if len(sys.argv) > 2 else "."
 points, normals = fc.read_points(model)  # (N, 3) float64, and None: an .off has no normals
 network = fc.detect(points, normals)
-print(network)  # Network(19 curves: 15 ridges, 4 valleys; 8 junctions)
+print(network)  # Network(20 curves: 16 ridges, 4 valleys; 7 junctions)
 for polyline, name in zip(network.polylines, network.type_names):
     assert polyline.shape[1] == 3 and name in ("ridge", "valley")
 network.write(os.path.join(out, "fandisk.ply"))  # ridges red, valleys blue
