@@ -47,6 +47,20 @@ public:
       m_neighbor_radius(neighbor_radius)
   {}
 
+#ifndef DOXYGEN_RUNNING
+  // The same with its grid in `frame` (a tiled run gives each tile the frame
+  // of the whole cloud's candidates, so that balls list them in its order).
+  Candidate_set(const std::vector<Point_3>& points,
+                const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+                std::vector<std::uint32_t> members, FT correlation_radius, FT ellipsoid_ratio,
+                FT correlation_threshold, FT neighbor_radius, const internal::Grid_frame& frame)
+    : m_points(points), m_curvatures(curvatures),
+      m_grid(points, std::move(members), frame),
+      m_radius(correlation_radius), m_ratio(ellipsoid_ratio), m_threshold(correlation_threshold),
+      m_neighbor_radius(neighbor_radius)
+  {}
+#endif
+
   /// Position of point `i`.
   const Point_3& point(std::size_t i) const { return m_points[i]; }
   /// Curvatures and directions of point `i` (phase 1).

@@ -188,36 +188,51 @@ private:
   const Point_grid<GeomTraits>* m_grid = nullptr;
 };
 
-// Places every vertex of the grown curves on the crest of the surface (see
-// Crease_locator), with the curve's direction at the vertex.  Vertices are
+// The vertices `vertices` ((curve, vertex) pairs) of the grown curves
+// `original` placed on the crest by `locator`, written to `placed` (a copy of
+// `original`): each with the curve's direction at the vertex.  Vertices are
 // placed independently of each other, in parallel with Parallel_tag.
-template <class ConcurrencyTag, class GeomTraits>
-void locate_on_crests(const std::vector<typename GeomTraits::Point_3>& points,
-                      const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double neighbor_radius,
-                      Feature_curve_network<GeomTraits>& network)
+template <class ConcurrencyTag, class GeomTraits, class Vertices>
+void place_on_crests(const Crease_locator<GeomTraits>& locator,
+                     const std::vector<std::vector<typename GeomTraits::Point_3>>& original,
+                     const std::vector<Feature_type>& types, const Vertices& vertices,
+                     std::vector<std::vector<typename GeomTraits::Point_3>>& placed)
 {
   typedef typename GeomTraits::Vector_3 Vector_3;
-  const Crease_locator<GeomTraits> locator(points, curvatures, neighbor_radius, ConcurrencyTag());
-  const auto original = network.polylines;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices; // (curve, vertex)
-  for (std::size_t c = 0; c < original.size(); ++c)
-    for (std::size_t i = 0; i < original[c].size(); ++i) vertices.emplace_back(std::uint32_t(c), std::uint32_t(i));
   CGAL::for_each<ConcurrencyTag>(vertices, [&](const std::pair<std::uint32_t, std::uint32_t>& v) {
     const auto& line = original[v.first];
     const std::size_t i = v.second;
     const std::size_t before = i > 0 ? i - 1 : i, after = i + 1 < line.size() ? i + 1 : i;
     Vector_3 tangent = line[after] - line[before];
     const double l = std::sqrt(CGAL::to_double(tangent.squared_length()));
-    if (l > 0) network.polylines[v.first][i] = locator.locate(line[i], tangent / l, network.types[v.first]);
+    if (l > 0) placed[v.first][i] = locator.locate(line[i], tangent / l, types[v.first]);
     return true;
   });
 }
 
+// Places every vertex of the grown curves on the crest of the surface (see
+// Crease_locator).
+template <class ConcurrencyTag, class GeomTraits>
+void locate_on_crests(const std::vector<typename GeomTraits::Point_3>& points,
+                      const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double neighbor_radius,
+                      Feature_curve_network<GeomTraits>& network)
+{
+  const Crease_locator<GeomTraits> locator(points, curvatures, neighbor_radius, ConcurrencyTag());
+  const auto original = network.polylines;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> vertices; // (curve, vertex)
+  for (std::size_t c = 0; c < original.size(); ++c)
+    for (std::size_t i = 0; i < original[c].size(); ++i) vertices.emplace_back(std::uint32_t(c), std::uint32_t(i));
+  place_on_crests<ConcurrencyTag>(locator, original, network.types, vertices, network.polylines);
+}
+
+// The polylines grown through the feature points, before their vertices are
+// placed on the crests: the points given need be only the feature points
+// (in the order of the distinct points of the cloud).
 template <class ConcurrencyTag = CGAL::Sequential_tag, class GeomTraits>
 Feature_curve_network<GeomTraits>
-grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
-            const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
-            const std::vector<Feature_type>& features, double neighbor_radius)
+grow_polylines(const std::vector<typename GeomTraits::Point_3>& points,
+               const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+               const std::vector<Feature_type>& features, double neighbor_radius)
 {
   // A point is a ridge or a valley point, never both, so the two kinds grow
   // apart (at once with Parallel_tag), each with its own marks; ridges are
@@ -232,6 +247,17 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
     network.polylines.push_back(std::move(valleys.polylines[c]));
     network.types.push_back(valleys.types[c]);
   }
+  return network;
+}
+
+template <class ConcurrencyTag = CGAL::Sequential_tag, class GeomTraits>
+Feature_curve_network<GeomTraits>
+grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
+            const std::vector<Principal_curvatures<GeomTraits>>& curvatures,
+            const std::vector<Feature_type>& features, double neighbor_radius)
+{
+  Feature_curve_network<GeomTraits> network =
+    grow_polylines<ConcurrencyTag>(points, curvatures, features, neighbor_radius);
   locate_on_crests<ConcurrencyTag>(points, curvatures, neighbor_radius, network);
   network.statistics.grown_polylines = network.polylines.size();
   return network;

@@ -45,6 +45,17 @@ public:
       m_grid(points, all_indices(points.size()), radius, tag)
   {}
 
+  // The same over part of a cloud (a tile and its halo), its grid in
+  // `frame`, that of the grid of the whole cloud: a vertex whose ball lies
+  // in the part is placed exactly as on the whole cloud.
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  Crease_locator(const std::vector<Point_3>& points,
+                 const std::vector<Principal_curvatures<GeomTraits>>& curvatures, double radius,
+                 const Grid_frame& frame, ConcurrencyTag tag = ConcurrencyTag())
+    : m_points(points), m_curvatures(curvatures), m_radius(radius),
+      m_grid(points, all_indices(points.size()), frame, tag)
+  {}
+
   // The crest point near `vertex` for a curve of direction `tangent` (unit)
   // and type `type`.
   Point_3 locate(const Point_3& vertex, const Vector_3& tangent, Feature_type type) const

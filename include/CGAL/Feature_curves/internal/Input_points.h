@@ -41,12 +41,58 @@ bool is_finite_point(const Point_3& p)
          std::isfinite(CGAL::to_double(p.z()));
 }
 
-// Each point's position along a Morton (Z-order) curve through its bounding
-// box, 10 bits per axis, paired with the point's index.  Equal points get equal keys.  The grid is
+// The Morton (Z-order) curve through a bounding box, 10 bits per axis: the
+// key of a point is its position along it.  Equal points get equal keys.  The grid is
 // coarse on purpose: with cells far wider than the rounding of coordinates,
 // a translated or rounded copy of a cloud falls into the same cells, hence
 // into the same order, and gives the same curves (the order still breaks
-// ties); within a cell the coordinates decide.
+// ties); within a cell the coordinates decide.  A tiled run computes the
+// keys of each tile's points in the frame of the whole cloud's box, so that
+// they come in the order of a run on the whole cloud.
+struct Morton_frame
+{
+  double lo[3] = {0, 0, 0}, scale[3] = {0, 0, 0};
+
+  static constexpr double cells = double((1u << 10) - 1);
+
+  // The frame of the box [lo, hi].
+  static Morton_frame of_box(const double lo[3], const double hi[3])
+  {
+    Morton_frame f;
+    for (int a = 0; a < 3; ++a) {
+      f.lo[a] = lo[a];
+      f.scale[a] = hi[a] > lo[a] ? cells / (hi[a] - lo[a]) : 0.0;
+    }
+    return f;
+  }
+
+  // Spreads the 21 low bits of v to every third bit.
+  static std::uint64_t spread(std::uint64_t v)
+  {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+  }
+
+  std::uint64_t key(double x, double y, double z) const
+  {
+    const double c[3] = {x, y, z};
+    std::uint64_t k = 0;
+    for (int a = 0; a < 3; ++a) {
+      // min() keeps an overflowing difference (hi - lo beyond DBL_MAX) in range.
+      const double cell = std::min(cells, (c[a] - lo[a]) * scale[a]);
+      k |= spread(std::uint64_t(cell >= 0 ? cell : 0.0)) << a;
+    }
+    return k;
+  }
+};
+
+// Each point's Morton key in the frame of the points' bounding box, paired
+// with the point's index.
 template <class ConcurrencyTag, class Point_3>
 std::vector<std::pair<std::uint64_t, std::uint32_t>> morton_keyed(const std::vector<Point_3>& points)
 {
@@ -69,30 +115,13 @@ std::vector<std::pair<std::uint64_t, std::uint32_t>> morton_keyed(const std::vec
       lo[a] = std::min(lo[a], box[a]);
       hi[a] = std::max(hi[a], box[a + 3]);
     }
-  const double cells = double((1u << 10) - 1);
-  double scale[3];
-  for (int a = 0; a < 3; ++a) scale[a] = hi[a] > lo[a] ? cells / (hi[a] - lo[a]) : 0.0;
-  // Spreads the 21 low bits of v to every third bit.
-  auto spread = [](std::uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffull;
-    v = (v | v << 16) & 0x1f0000ff0000ffull;
-    v = (v | v << 8) & 0x100f00f00f00f00full;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-    v = (v | v << 2) & 0x1249249249249249ull;
-    return v;
-  };
+  const Morton_frame frame = Morton_frame::of_box(lo, hi);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
   for_each_block<ConcurrencyTag>(points.size(), block, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      std::uint64_t key = 0;
-      for (int a = 0; a < 3; ++a) {
-        // min() keeps an overflowing difference (hi - lo beyond DBL_MAX) in range.
-        const double cell = std::min(cells, (CGAL::to_double(points[i][a]) - lo[a]) * scale[a]);
-        key |= spread(std::uint64_t(cell >= 0 ? cell : 0.0)) << a;
-      }
-      keyed[i] = {key, std::uint32_t(i)};
-    }
+    for (std::size_t i = begin; i < end; ++i)
+      keyed[i] = {frame.key(CGAL::to_double(points[i].x()), CGAL::to_double(points[i].y()),
+                            CGAL::to_double(points[i].z())),
+                  std::uint32_t(i)};
   });
   return keyed;
 }

@@ -21,6 +21,30 @@ namespace CGAL {
 namespace Feature_curves {
 namespace internal {
 
+// Where the cells of a grid lie: its origin (the low corner of the members'
+// box) and the side of its cells.  A grid over part of a cloud given the
+// frame of a grid over the whole cloud has the same cells, so that its balls
+// list their points in the same order (a tiled run relies on it).
+struct Grid_frame
+{
+  double origin[3] = {0, 0, 0};
+  double cell = 1;
+
+  // The frame of a grid of cells of `cell_size` over the box [lo, hi]: at
+  // most 2^20 cells per axis, so that keys fit in 64 bits.
+  static Grid_frame of_box(const double lo[3], const double hi[3], double cell_size)
+  {
+    Grid_frame f;
+    double extent = 0;
+    for (int a = 0; a < 3; ++a) {
+      f.origin[a] = lo[a];
+      extent = std::max(extent, hi[a] - lo[a]);
+    }
+    f.cell = std::max({cell_size, extent / double(1 << 20), 1e-300});
+    return f;
+  }
+};
+
 template <class GeomTraits>
 class Point_grid
 {
@@ -33,44 +57,26 @@ public:
   // (the same grid).
   template <class ConcurrencyTag = CGAL::Sequential_tag>
   Point_grid(const std::vector<Point_3>& points, std::vector<std::uint32_t> members, FT cell_size,
-             ConcurrencyTag = ConcurrencyTag())
+             ConcurrencyTag tag = ConcurrencyTag())
     : m_points(points), m_members(std::move(members))
   {
     if (m_members.empty()) return;
-    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
-    for (std::uint32_t i : m_members)
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], coordinate(i, a));
-        hi[a] = std::max(hi[a], coordinate(i, a));
-      }
-    double extent = 0;
-    for (int a = 0; a < 3; ++a) {
-      m_origin[a] = lo[a];
-      extent = std::max(extent, hi[a] - lo[a]);
-    }
-    // At most 2^20 cells per axis, so that keys fit in 64 bits.
-    m_cell = std::max({CGAL::to_double(cell_size), extent / double(1 << 20), 1e-300});
-    for (int a = 0; a < 3; ++a)
-      m_last_cell[a] = std::min<std::int64_t>(max_cell, std::int64_t((hi[a] - lo[a]) / m_cell));
+    double lo[3], hi[3];
+    members_box(lo, hi);
+    build(Grid_frame::of_box(lo, hi, CGAL::to_double(cell_size)), hi, tag);
+  }
 
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m_members.size());
-    for_each_block<ConcurrencyTag>(m_members.size(), 4096, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t j = begin; j < end; ++j) keyed[j] = {key_of(cell_of(m_points[m_members[j]])), m_members[j]};
-    });
-    sort_with<ConcurrencyTag>(keyed.begin(), keyed.end(), std::less<std::pair<std::uint64_t, std::uint32_t>>());
-    // One entry per cell, not one look-up per member: on a grid of the whole
-    // cloud (the crest locator's) the look-ups cost more than the sort.
-    std::size_t cells = 0;
-    for (std::size_t j = 0; j < keyed.size(); ++j) cells += j == 0 || keyed[j].first != keyed[j - 1].first;
-    m_cells.reserve(cells);
-    std::uint32_t first = 0;
-    for (std::size_t j = 0; j < keyed.size(); ++j) {
-      m_members[j] = keyed[j].second;
-      if (j + 1 == keyed.size() || keyed[j + 1].first != keyed[j].first) {
-        m_cells.emplace(keyed[j].first, std::make_pair(first, std::uint32_t(j + 1)));
-        first = std::uint32_t(j + 1);
-      }
-    }
+  // The same in the cells of `frame`, whose origin must lie at or below
+  // every member.
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  Point_grid(const std::vector<Point_3>& points, std::vector<std::uint32_t> members, const Grid_frame& frame,
+             ConcurrencyTag tag = ConcurrencyTag())
+    : m_points(points), m_members(std::move(members))
+  {
+    if (m_members.empty()) return;
+    double lo[3], hi[3];
+    members_box(lo, hi);
+    build(frame, hi, tag);
   }
 
   const std::vector<std::uint32_t>& members() const { return m_members; }
@@ -109,6 +115,44 @@ public:
 
 private:
   static constexpr std::int64_t max_cell = (std::int64_t(1) << 21) - 1;
+
+  void members_box(double lo[3], double hi[3]) const
+  {
+    for (int a = 0; a < 3; ++a) lo[a] = HUGE_VAL, hi[a] = -HUGE_VAL;
+    for (std::uint32_t i : m_members)
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], coordinate(i, a));
+        hi[a] = std::max(hi[a], coordinate(i, a));
+      }
+  }
+
+  template <class ConcurrencyTag>
+  void build(const Grid_frame& frame, const double hi[3], ConcurrencyTag)
+  {
+    for (int a = 0; a < 3; ++a) m_origin[a] = frame.origin[a];
+    m_cell = frame.cell;
+    for (int a = 0; a < 3; ++a)
+      m_last_cell[a] = std::min<std::int64_t>(max_cell, std::int64_t((hi[a] - m_origin[a]) / m_cell));
+
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(m_members.size());
+    for_each_block<ConcurrencyTag>(m_members.size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t j = begin; j < end; ++j) keyed[j] = {key_of(cell_of(m_points[m_members[j]])), m_members[j]};
+    });
+    sort_with<ConcurrencyTag>(keyed.begin(), keyed.end(), std::less<std::pair<std::uint64_t, std::uint32_t>>());
+    // One entry per cell, not one look-up per member: on a grid of the whole
+    // cloud (the crest locator's) the look-ups cost more than the sort.
+    std::size_t cells = 0;
+    for (std::size_t j = 0; j < keyed.size(); ++j) cells += j == 0 || keyed[j].first != keyed[j - 1].first;
+    m_cells.reserve(cells);
+    std::uint32_t first = 0;
+    for (std::size_t j = 0; j < keyed.size(); ++j) {
+      m_members[j] = keyed[j].second;
+      if (j + 1 == keyed.size() || keyed[j + 1].first != keyed[j].first) {
+        m_cells.emplace(keyed[j].first, std::make_pair(first, std::uint32_t(j + 1)));
+        first = std::uint32_t(j + 1);
+      }
+    }
+  }
 
   double coordinate(std::uint32_t i, int a) const { return CGAL::to_double(m_points[i][a]); }
 
