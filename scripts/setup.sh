@@ -7,7 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 
 packages=(cmake make g++ libcgal-dev libcgal-demo libeigen3-dev libboost-dev libtbb-dev
-          libgmp-dev libmpfr-dev libgtest-dev libpng-dev doxygen python3 "$@")
+          libgmp-dev libmpfr-dev libgtest-dev libpng-dev doxygen python3 python3-distributed "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Phases 3 and 4 of a tiled run.  The feature points of all tiles (a few
+// percent of the cloud) are gathered in the whole cloud's order and the
+// curves grown through them at once, so that no curve stops at a tile's
+// border; each tile then places on the crest the vertices that fall in it,
+// from its points and those within omega (their normals from phase 1,
+// flipped as the orientation step decided), in the grid frame of the whole
+// cloud; the chainer runs on all the curves, with the candidates of all
+// tiles for its last step.  Each is what detect_feature_curves() computes,
+// to the last bit, from the same feature points and normals.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_CURVES_H
+#define CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_CURVES_H
+
+#include <CGAL/Feature_curves/Feature_curve_network.h>
+#include <CGAL/Feature_curves/chain_feature_curves.h>
+#include <CGAL/Feature_curves/grow_feature_curves.h>
+#include <CGAL/Feature_curves/internal/Crease_locator.h>
+#include <CGAL/Feature_curves/internal/Point_grid.h>
+#include <CGAL/Feature_curves/internal/tiles/Tile_filter.h>
+#include <CGAL/Feature_curves/internal/tiles/Tile_orientation.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+namespace tiles {
+
+typedef Feature_curve_network<Kernel> Network;
+
+inline void save_polylines(const std::string& path, const Network& n)
+{
+  std::vector<std::uint64_t> sizes;
+  std::vector<std::int32_t> types;
+  std::vector<double> coordinates;
+  for (std::size_t c = 0; c < n.polylines.size(); ++c) {
+    sizes.push_back(n.polylines[c].size());
+    types.push_back(std::int32_t(n.types[c]));
+    for (const Point_3& q : n.polylines[c]) coordinates.insert(coordinates.end(), {q.x(), q.y(), q.z()});
+  }
+  Output_file out(path);
+  out.write_vector(sizes);
+  out.write_vector(types);
+  out.write_vector(coordinates);
+  out.commit();
+}
+
+inline Network load_polylines(const std::string& path)
+{
+  Input_file in(path);
+  const std::vector<std::uint64_t> sizes = in.read_vector<std::uint64_t>();
+  const std::vector<std::int32_t> types = in.read_vector<std::int32_t>();
+  const std::vector<double> coordinates = in.read_vector<double>();
+  Network n;
+  std::size_t at = 0;
+  for (std::size_t c = 0; c < sizes.size(); ++c) {
+    n.types.push_back(Feature_type(types[c]));
+    n.polylines.emplace_back();
+    for (std::uint64_t i = 0; i < sizes[c]; ++i, at += 3)
+      n.polylines.back().emplace_back(coordinates[at], coordinates[at + 1], coordinates[at + 2]);
+  }
+  return n;
+}
+
+// The counts of phases 1 to 3 over all tiles.
+struct Grown_counts
+{
+  std::size_t candidates = 0, feature_points = 0, polylines = 0;
+};
+
+// Phase 3's growing on the feature points of every tile, saved as grown.bin.
+template <class ConcurrencyTag>
+Grown_counts grow_tiled(const Tile_run_files& run)
+{
+  const Detection_parameters p = load_parameters(run.file("parameters.txt"));
+  std::vector<Curvature_record> features;
+  std::vector<Typed_point> candidates;
+  Grown_counts counts;
+  for (std::size_t t = 0; t < run.plan.size(); ++t) {
+    candidates.clear();
+    load_filter_part(run, t, &features, &candidates);
+    counts.candidates += candidates.size();
+  }
+  const Global_order order(run.plan.bounds);
+  order.sort<ConcurrencyTag>(features, [](const Curvature_record& r) { return r.p; },
+                             [](const Curvature_record&, const Curvature_record&) { return false; });
+  std::vector<Point_3> points;
+  std::vector<Principal_curvatures<Kernel>> curvatures;
+  std::vector<Feature_type> labels;
+  for (const Curvature_record& r : features) {
+    points.push_back(r.point());
+    curvatures.push_back(r.curvatures());
+    labels.push_back(Feature_type(r.type));
+  }
+  const Network grown = grow_polylines<ConcurrencyTag>(points, curvatures, labels, p.neighbor_radius);
+  save_polylines(run.file("grown.bin"), grown);
+  counts.feature_points = features.size();
+  counts.polylines = grown.polylines.size();
+  return counts;
+}
+
+// Places on the crest the grown vertices that lie in tile `t`.
+template <class ConcurrencyTag>
+void crest_tile(const Tile_run_files& run, std::size_t t)
+{
+  const Detection_parameters p = load_parameters(run.file("parameters.txt"));
+  const Network grown = load_polylines(run.file("grown.bin"));
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> mine;
+  for (std::size_t c = 0; c < grown.polylines.size(); ++c)
+    for (std::size_t i = 0; i < grown.polylines[c].size(); ++i) {
+      const Point_3& q = grown.polylines[c][i];
+      const double xyz[3] = {q.x(), q.y(), q.z()};
+      if (std::size_t(run.plan.tile_of(xyz)) == t) mine.emplace_back(std::uint32_t(c), std::uint32_t(i));
+    }
+  std::vector<Placed_vertex> placed_vertices;
+  if (!mine.empty()) {
+    const double radius = p.neighbor_radius;
+    const Box loaded = run.plan.tiles[t].expanded(radius * (1 + 1e-6));
+    const Region region =
+      read_region(run.folder, run.plan, run.layout, t, loaded, "fit", "normals", sizeof(Normal_record));
+    const Tile_points tp = make_tile_points<ConcurrencyTag>(region, run.layout, run.plan, t, loaded);
+    std::vector<std::vector<std::uint8_t>> flips(run.plan.size());
+    for (int u : run.plan.tiles_meeting(loaded)) flips[std::size_t(u)] = load_flips(run, std::size_t(u));
+    std::vector<Principal_curvatures<Kernel>> curvatures(tp.size());
+    for (std::size_t i = 0; i < tp.size(); ++i) {
+      Normal_record r;
+      std::memcpy(&r, &region.extra[std::size_t(tp.item[i]) * sizeof(Normal_record)], sizeof r);
+      if (r.piece == no_piece) continue;
+      const double sign = flips[tp.owner[i]].at(r.piece) ? -1.0 : 1.0;
+      curvatures[i].valid = true;
+      curvatures[i].normal = Vector_3(r.n[0], r.n[1], r.n[2]);
+      if (sign < 0) curvatures[i].normal = -curvatures[i].normal;
+    }
+    const Grid_frame frame = Grid_frame::of_box(run.plan.bounds.lo.data(), run.plan.bounds.hi.data(), radius);
+    const Crease_locator<Kernel> locator(tp.points, curvatures, radius, frame, ConcurrencyTag());
+    std::vector<std::vector<Point_3>> placed = grown.polylines;
+    place_on_crests<ConcurrencyTag>(locator, grown.polylines, grown.types, mine, placed);
+    for (const auto& [c, i] : mine) {
+      const Point_3& q = placed[c][i];
+      placed_vertices.push_back(Placed_vertex{c, i, {q.x(), q.y(), q.z()}});
+    }
+  }
+  Output_file out(run.file("crest", t, "bin"));
+  out.write_vector(placed_vertices);
+  out.commit();
+}
+
+// Phase 4 on the placed curves, with the candidates of every tile.
+template <class ConcurrencyTag>
+Network chain_tiled(const Tile_run_files& run)
+{
+  const Detection_parameters p = load_parameters(run.file("parameters.txt"));
+  Network curves = load_polylines(run.file("grown.bin"));
+  std::vector<Typed_point> candidates;
+  for (std::size_t t = 0; t < run.plan.size(); ++t) {
+    Input_file in(run.file("crest", t, "bin"));
+    for (const Placed_vertex& v : in.read_vector<Placed_vertex>())
+      curves.polylines.at(v.curve).at(v.vertex) = Point_3(v.p[0], v.p[1], v.p[2]);
+    load_filter_part(run, t, nullptr, &candidates);
+  }
+  const Global_order order(run.plan.bounds);
+  order.sort<ConcurrencyTag>(candidates, [](const Typed_point& r) { return r.p; },
+                             [](const Typed_point&, const Typed_point&) { return false; });
+  std::vector<Point_3> points;
+  std::vector<Feature_type> types;
+  for (const Typed_point& c : candidates) {
+    points.emplace_back(c.p[0], c.p[1], c.p[2]);
+    types.push_back(Feature_type(c.type));
+  }
+  curves.statistics.grown_polylines = curves.polylines.size();
+  chain_on_surface<ConcurrencyTag>(points, types, p, curves);
+  curves.statistics.parameters = p;
+  return curves;
+}
+
+} // namespace tiles
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_CURVES_H

@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The scale of a tiled cloud, measured tile by tile: the average spacing
+// exactly (each tile's points with the neighbours they have in the whole
+// cloud, certified by the halo), the noise approximately (the median fit
+// residual at evenly spread samples of each tile instead of the whole
+// cloud's samples), and from them every parameter, resolved as
+// resolve_detection_parameters() resolves them.
+#ifndef CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_SCALE_H
+#define CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_SCALE_H
+
+#include <CGAL/Feature_curves/Default_parameters.h>
+#include <CGAL/Feature_curves/Detection_parameters.h>
+#include <CGAL/Feature_curves/internal/Curvature_estimation.h>
+#include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+#include <CGAL/Feature_curves/internal/Progress.h>
+#include <CGAL/Feature_curves/internal/Resolve_parameters.h>
+#include <CGAL/Feature_curves/internal/User_input.h>
+#include <CGAL/Feature_curves/internal/tiles/Tile_files.h>
+#include <CGAL/Feature_curves/internal/tiles/Tile_points.h>
+#include <CGAL/Feature_curves/internal/tiles/Tile_records.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Feature_curves {
+namespace internal {
+namespace tiles {
+
+// The folder of a tiled run, its plan and the layout of its point records.
+struct Tile_run_files
+{
+  std::string folder;
+  Tile_plan plan;
+  Record_layout layout;
+
+  static Tile_run_files open(const std::string& folder)
+  {
+    Tile_run_files run;
+    run.folder = folder;
+    run.plan = Tile_plan::load(run_file(folder, "plan.txt"));
+    run.layout.doubles = run.plan.has_normals ? 6 : 3;
+    return run;
+  }
+  std::string file(const char* name) const { return run_file(folder, name); }
+  std::string file(const char* name, std::size_t t, const char* extension) const
+  {
+    return tile_file(folder, name, t, extension);
+  }
+};
+
+// What the scale step needs besides the plan: k of the first graph (the
+// user's k, or the default when the noise chooses it), the first halo
+// tried, and one sample of the noise every `sample_step` points.
+struct Scale_settings
+{
+  std::size_t first_k = Default_parameters::number_of_neighbors;
+  bool adaptive = true;
+  double halo = 0;
+  std::uint64_t sample_step = 1;
+
+  void save(const std::string& path) const
+  {
+    std::ostringstream s;
+    s.precision(17);
+    s << first_k << ' ' << adaptive << ' ' << halo << ' ' << sample_step << "\n";
+    const std::string text = s.str();
+    write_file(path, std::vector<char>(text.begin(), text.end()));
+  }
+  static Scale_settings load(const std::string& path)
+  {
+    Scale_settings s;
+    std::ifstream in(path);
+    if (!(in >> s.first_k >> s.adaptive >> s.halo >> s.sample_step))
+      throw Tile_file_error("cannot read '" + path + "'");
+    return s;
+  }
+};
+
+// The largest distance from an own point to its k-th neighbour, and
+// whether every such neighbourhood lies inside the loaded points (the
+// point's clearance exceeds it), so that it is the neighbourhood the whole
+// cloud gives.
+struct Neighbourhood_check
+{
+  double largest = 0;
+  bool exact = true;
+};
+
+inline double distance(const Point_3& a, const Point_3& b) { return std::sqrt(CGAL::to_double((a - b).squared_length())); }
+
+// `k` is the length of the rows the whole cloud would give.
+template <class Graph>
+Neighbourhood_check check_neighbourhoods(const Tile_points& tp, const Graph& graph, std::size_t k, std::size_t tile)
+{
+  Neighbourhood_check c;
+  if (graph.k() < k) { // fewer points loaded than a row needs
+    c.exact = false;
+    c.largest = HUGE_VAL;
+    return c;
+  }
+  for (std::size_t i = 0; i < tp.size(); ++i) {
+    if (!tp.is_own(i, tile)) continue;
+    const double r = distance(tp.points[i], tp.points[graph.neighbors(i)[k - 1]]);
+    c.largest = std::max(c.largest, r);
+    if (!(r < tp.clearance[i])) c.exact = false;
+  }
+  return c;
+}
+
+// Whether the box `loaded` holds the whole cloud.
+inline bool holds_everything(const Box& loaded, const Box& bounds)
+{
+  return loaded.contains(bounds.lo.data()) && loaded.contains(bounds.hi.data());
+}
+
+// The next halo to try after `halo` failed for neighbourhoods up to `largest`.
+inline double grown_halo(double halo, double largest, const Box& bounds)
+{
+  const double h = std::max(2 * halo, 1.5 * largest);
+  return std::isfinite(h) ? h : 2 * bounds.diagonal();
+}
+
+// The tile's part of the scale: the sum of its own points' spacing terms
+// (as Neighbor_graph::average_spacing computes them), their number, the
+// noise residuals at its samples, and the largest distance to the k-th
+// neighbour (what the halo of phase 1 needs).
+struct Scale_part
+{
+  double points = 0, spacing_sum = 0, largest_radius = 0, halo = 0;
+  std::vector<double> residuals;
+};
+
+template <class ConcurrencyTag>
+void scale_tile(const Tile_run_files& run, std::size_t t)
+{
+  const Scale_settings settings = Scale_settings::load(run.file("scale_settings.txt"));
+  const std::size_t k = std::max<std::size_t>(settings.first_k, 7);
+  Scale_part part;
+  double halo = settings.halo;
+  for (;;) {
+    const Tile_points tp = read_tile_points<ConcurrencyTag>(run.folder, run.plan, run.layout, t, halo);
+    part.points = double(tp.own);
+    part.halo = halo;
+    if (tp.own == 0) break;
+    Neighbor_graph<Kernel> graph;
+    Progress silent;
+    graph.template build<ConcurrencyTag>(tp.points, k, silent);
+    const Box loaded = run.plan.tiles[t].expanded(halo);
+    const bool everything = holds_everything(loaded, run.plan.bounds);
+    const Neighbourhood_check check =
+      check_neighbourhoods(tp, graph, everything ? graph.k() : std::min<std::uint64_t>(k, run.plan.input_points), t);
+    if (!check.exact && !everything) {
+      halo = grown_halo(halo, check.largest, run.plan.bounds);
+      continue;
+    }
+    part.largest_radius = check.largest;
+    // Spacing terms, summed in the tile's order.
+    const std::size_t count = std::min<std::size_t>(6, graph.k() - 1);
+    const std::size_t noise_k = std::min(settings.first_k, graph.k());
+    const Same_side_rows<Kernel> same_side(tp.normals.empty() ? nullptr : &tp.normals);
+    const Fit_settings quadric;
+    std::uint64_t rank = 0;
+    for (std::size_t i = 0; i < tp.size(); ++i) {
+      if (!tp.is_own(i, t)) continue;
+      if (count >= 1) {
+        double row = 0;
+        for (std::size_t j = 1; j <= count; ++j)
+          row += std::sqrt(CGAL::to_double((tp.points[i] - tp.points[graph.neighbors(i)[j]]).squared_length()));
+        part.spacing_sum += row / double(count + 1);
+      }
+      if (rank++ % settings.sample_step != 0 || noise_k <= 6) continue;
+      std::vector<std::uint32_t> scratch;
+      std::size_t kept = noise_k;
+      const std::uint32_t* row = same_side(std::uint32_t(i), graph.neighbors(i), kept, scratch);
+      if (kept <= 6) continue;
+      double residual = -1;
+      fit_jet_at<Kernel>(row, tp.points, kept, quadric, &residual);
+      if (residual >= 0) part.residuals.push_back(residual * std::sqrt(double(kept) / double(kept - 6)));
+    }
+    break;
+  }
+  Output_file out(run.file("scale", t, "bin"));
+  const std::vector<double> head = {part.points, part.spacing_sum, part.largest_radius, part.halo};
+  out.write_vector(head);
+  out.write_vector(part.residuals);
+  out.commit();
+}
+
+inline Scale_part load_scale_part(const Tile_run_files& run, std::size_t t)
+{
+  Input_file in(run.file("scale", t, "bin"));
+  const std::vector<double> head = in.read_vector<double>();
+  Scale_part part;
+  part.points = head.at(0);
+  part.spacing_sum = head.at(1);
+  part.largest_radius = head.at(2);
+  part.halo = head.at(3);
+  part.residuals = in.read_vector<double>();
+  return part;
+}
+
+// Every parameter from the tiles' parts and the user's `np`, as
+// measure_scale() and resolve_lengths() resolve them on the whole cloud.
+template <class NP>
+Detection_parameters resolve_tiled_parameters(const Tile_run_files& run, const NP& np)
+{
+  Detection_parameters p;
+  bool adaptive = true;
+  resolve_fit(np, p, adaptive);
+  const Scale_settings settings = Scale_settings::load(run.file("scale_settings.txt"));
+  double points = 0, sum = 0;
+  std::vector<double> residuals;
+  for (std::size_t t = 0; t < run.plan.size(); ++t) {
+    const Scale_part part = load_scale_part(run, t);
+    points += part.points;
+    sum += part.spacing_sum;
+    residuals.insert(residuals.end(), part.residuals.begin(), part.residuals.end());
+  }
+  const std::size_t n = std::size_t(points);
+  check_enough_points(n, p.degree_fitting);
+  p.scale_neighbors = std::min(std::max<std::size_t>(settings.first_k, 7), n);
+  p.average_spacing = sum / points;
+  p.noise = 0;
+  if (std::min(settings.first_k, p.scale_neighbors) > 6 && !residuals.empty()) {
+    std::nth_element(residuals.begin(), residuals.begin() + std::ptrdiff_t(residuals.size() / 2), residuals.end());
+    p.noise = residuals[residuals.size() / 2];
+  }
+  p.number_of_neighbors = std::min(adapted_neighbors(adaptive, p.number_of_neighbors, p.noise, p.average_spacing), n);
+  resolve_lengths(np, p);
+  save_parameters(run.file("parameters.txt"), p);
+  return p;
+}
+
+} // namespace tiles
+} // namespace internal
+} // namespace Feature_curves
+} // namespace CGAL
+
+#endif // CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_SCALE_H
