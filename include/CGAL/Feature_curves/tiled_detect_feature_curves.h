@@ -31,6 +31,11 @@
 namespace CGAL {
 namespace Feature_curves {
 
+/// \ingroup PkgFeatureCurvesRef
+/// An error of the files of a tiled run: not enough disk space for them, a
+/// file that cannot be written, or one that an earlier step should have written.
+typedef internal::tiles::Tile_file_error Tile_file_error;
+
 /*!
   \ingroup PkgFeatureCurvesRef
   How a tiled run cuts the cloud and where it keeps its files.
@@ -269,7 +274,7 @@ public:
   template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
   void grow() const
   {
-    m_counts = internal::tiles::grow_tiled<ConcurrencyTag>(m_run);
+    internal::tiles::grow_tiled<ConcurrencyTag>(m_run);
   }
   /// The vertices in tile `t` placed on the crest.
   template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
@@ -282,8 +287,6 @@ public:
     Detection_statistics& s = curves.statistics;
     s.input_points = m_run.plan.input_points;
     for (std::size_t t = 0; t < size(); ++t) s.distinct_points += std::size_t(internal::tiles::load_scale_part(m_run, t).points);
-    s.candidates = m_counts.candidates;
-    s.feature_points = m_counts.feature_points;
     return curves;
   }
   /// The parameters that `resolve()` or `use_parameters()` saved.
@@ -293,7 +296,6 @@ public:
 
 private:
   internal::tiles::Tile_run_files m_run;
-  mutable internal::tiles::Grown_counts m_counts;
 };
 
 namespace internal {

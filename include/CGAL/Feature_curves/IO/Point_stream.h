@@ -58,28 +58,18 @@ inline bool ends_with(const std::string& s, const char* suffix)
   return true;
 }
 
-// `x y z` or `x y z nx ny nz` per line (.xyz, .pwn); `#` starts a comment line.
+// `x y z` (.xyz) or `x y z nx ny nz` (.pwn) then anything, one point per
+// line: the extension decides, as in the tool's reader, so that a file reads
+// the same tiled or whole.  Blank lines, lines whose first non-blank
+// character is `#`, and a first line holding a single integer (the point
+// count of some writers) are skipped.
 class Xyz_stream
 {
 public:
-  explicit Xyz_stream(const std::string& path) : m_path(path), m_in(path, std::ios::binary)
+  Xyz_stream(const std::string& path, bool with_normals)
+    : m_path(path), m_in(path, std::ios::binary), m_normals(with_normals)
   {
     if (!m_in) throw Read_error("cannot open '" + path + "'");
-    // The number of columns of the first line with numbers decides.
-    std::string line;
-    std::streampos start = m_in.tellg();
-    while (std::getline(m_in, line)) {
-      Tokenizer tokens(line);
-      std::string_view token;
-      std::size_t columns = 0;
-      while (tokens.next(token)) ++columns;
-      if (columns == 0 || line[line.find_first_not_of(" \t\r")] == '#') continue;
-      if (columns != 3 && columns < 6) fail(line_of_first(), "expected 3 coordinates or 6 (point and normal)");
-      m_normals = columns >= 6;
-      break;
-    }
-    m_in.clear();
-    m_in.seekg(start);
   }
 
   bool has_normals() const { return m_normals; }
@@ -91,19 +81,8 @@ public:
     std::string line;
     while (chunk.size() < max_points && std::getline(m_in, line)) {
       ++m_line;
-      Tokenizer tokens(line);
-      std::string_view token;
       double v[6];
-      std::size_t n = 0;
-      while (n < 6 && tokens.next(token)) {
-        if (n == 0 && token[0] == '#') break;
-        if (parse_double(token, v[n]) != Number_status::OK)
-          fail(m_line, "'" + std::string(token) + "' is not a finite number");
-        ++n;
-      }
-      if (n == 0) continue;
-      if (n < (m_normals ? 6u : 3u))
-        fail(m_line, m_normals ? "expected 6 numbers (point and normal)" : "expected 3 coordinates");
+      if (!parse_line(line, v)) continue;
       chunk.xyz.insert(chunk.xyz.end(), v, v + 3);
       if (m_normals) chunk.normals.insert(chunk.normals.end(), v + 3, v + 6);
     }
@@ -112,16 +91,39 @@ public:
   }
 
 private:
-  std::size_t line_of_first() const { return 0; }
-  [[noreturn]] void fail(std::size_t line, const std::string& what) const
+  // The values of one line into `v`; false for a line without a point.
+  bool parse_line(const std::string& line, double v[6])
   {
-    throw Read_error("'" + m_path + "'" + (line > 0 ? ", line " + std::to_string(line) : std::string()) + ": " +
-                     what);
+    Tokenizer tokens(line);
+    std::string_view token;
+    if (!tokens.next(token) || token[0] == '#') return false;
+    const bool first = m_first;
+    m_first = false;
+    if (first && tokens.count_remaining() == 0) {
+      unsigned long long count = 0;
+      if (parse_integer(token, count) == Number_status::OK) return false;
+    }
+    const std::size_t columns = m_normals ? 6 : 3, found = 1 + tokens.count_remaining();
+    if (found < columns)
+      fail(std::string(m_normals ? "expected 6 values (x y z nx ny nz)" : "expected 3 coordinates (x y z)") +
+           ", found " + std::to_string(found));
+    for (std::size_t j = 0; j < columns; ++j) {
+      if (j > 0) tokens.next(token);
+      const Number_status s = parse_double(token, v[j]);
+      if (s != Number_status::OK)
+        fail("value " + std::to_string(j + 1) + " '" + std::string(token) + "' is " + describe(s));
+    }
+    return true;
+  }
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    throw Read_error("'" + m_path + "', line " + std::to_string(m_line) + ": " + what);
   }
 
   std::string m_path;
   std::ifstream m_in;
-  bool m_normals = false;
+  bool m_normals = false, m_first = true;
   std::size_t m_line = 0;
 };
 
@@ -155,11 +157,26 @@ public:
   }
 
 private:
+  enum class Scalar { INT8, UINT8, INT16, UINT16, INT32, UINT32, FLOAT32, FLOAT64 };
+
   struct Property
   {
     std::string type;
+    Scalar scalar = Scalar::FLOAT32;
     std::size_t size = 0, offset = 0;
   };
+
+  static Scalar scalar_of(const std::string& t)
+  {
+    if (t == "char" || t == "int8") return Scalar::INT8;
+    if (t == "uchar" || t == "uint8") return Scalar::UINT8;
+    if (t == "short" || t == "int16") return Scalar::INT16;
+    if (t == "ushort" || t == "uint16") return Scalar::UINT16;
+    if (t == "int" || t == "int32") return Scalar::INT32;
+    if (t == "uint" || t == "uint32") return Scalar::UINT32;
+    if (t == "float" || t == "float32") return Scalar::FLOAT32;
+    return Scalar::FLOAT64;
+  }
 
   static std::size_t type_size(const std::string& t)
   {
@@ -222,6 +239,7 @@ private:
         p.type = std::string(type);
         p.size = type_size(p.type);
         if (p.size == 0) fail("unknown property type '" + p.type + "'");
+        p.scalar = scalar_of(p.type);
         p.offset = m_record;
         m_record += p.size;
         const char* names[6] = {"x", "y", "z", "nx", "ny", "nz"};
@@ -243,17 +261,16 @@ private:
     unsigned char b[8];
     std::memcpy(b, bytes + p.offset, p.size);
     if (m_swap) std::reverse(b, b + p.size);
-    const std::string& t = p.type;
-    if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
-    if (t == "double" || t == "float64") { double v; std::memcpy(&v, b, 8); return v; }
-    if (t == "char" || t == "int8") { std::int8_t v; std::memcpy(&v, b, 1); return v; }
-    if (t == "uchar" || t == "uint8") { std::uint8_t v; std::memcpy(&v, b, 1); return v; }
-    if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-    if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-    if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-    std::uint32_t v;
-    std::memcpy(&v, b, 4);
-    return v;
+    switch (p.scalar) {
+    case Scalar::FLOAT32: { float v; std::memcpy(&v, b, 4); return v; }
+    case Scalar::FLOAT64: { double v; std::memcpy(&v, b, 8); return v; }
+    case Scalar::INT8: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
+    case Scalar::UINT8: { std::uint8_t v; std::memcpy(&v, b, 1); return v; }
+    case Scalar::INT16: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+    case Scalar::UINT16: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+    case Scalar::INT32: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+    default: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+    }
   }
 
   void read_binary(Point_chunk& chunk, std::size_t n)
@@ -313,8 +330,8 @@ private:
 /*!
   \ingroup PkgFeatureCurvesRef
   Reads the points of a file chunk by chunk, so that a file of any size is
-  read in the memory of one chunk: `.xyz` and `.pwn` (3 or 6 numbers a line,
-  the point then its normal), `.ply` (ASCII or binary of either byte order,
+  read in the memory of one chunk: `.xyz` (`x y z` a line) and `.pwn`
+  (`x y z nx ny nz`), then anything on the line, `.ply` (ASCII or binary of either byte order,
   its `vertex` element first, with `x y z` and optionally `nx ny nz` of any
   scalar type; other properties are skipped).
   \code
@@ -332,7 +349,7 @@ public:
   {
     if (internal::ends_with(path, ".ply")) m_ply = std::make_unique<internal::Ply_stream>(path);
     else if (internal::ends_with(path, ".xyz") || internal::ends_with(path, ".pwn"))
-      m_xyz = std::make_unique<internal::Xyz_stream>(path);
+      m_xyz = std::make_unique<internal::Xyz_stream>(path, internal::ends_with(path, ".pwn"));
     else throw Read_error("'" + path + "': a streamed input must be .xyz, .pwn or .ply");
   }
 

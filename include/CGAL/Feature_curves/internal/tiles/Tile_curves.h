@@ -19,6 +19,9 @@
 #include <CGAL/Feature_curves/internal/tiles/Tile_filter.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_orientation.h>
 
+#include <array>
+#include <cmath>
+#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -99,6 +102,51 @@ Grown_counts grow_tiled(const Tile_run_files& run)
   return counts;
 }
 
+// The points of `region` within `radius` of one of the vertices `mine` of
+// `curves`: all that the crest of those vertices reads (their order kept).
+inline Region near_vertices(const Region& region, Record_layout layout, const Network& curves,
+                            const std::vector<std::pair<std::uint32_t, std::uint32_t>>& mine, double radius)
+{
+  auto cell_of = [radius](const double* p) {
+    std::array<std::int64_t, 3> c;
+    for (int a = 0; a < 3; ++a) c[std::size_t(a)] = std::int64_t(std::floor(p[a] / radius));
+    return c;
+  };
+  std::map<std::array<std::int64_t, 3>, std::vector<std::array<double, 3>>> cells;
+  for (const auto& [c, i] : mine) {
+    const Point_3& q = curves.polylines[c][i];
+    const std::array<double, 3> v = {q.x(), q.y(), q.z()};
+    cells[cell_of(v.data())].push_back(v);
+  }
+  Region kept;
+  const std::size_t extra = region.size() ? region.extra.size() / region.size() : 0;
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    const double* p = &region.records[i * layout.doubles];
+    const std::array<std::int64_t, 3> c = cell_of(p);
+    bool near = false;
+    for (std::int64_t dx = -1; dx <= 1 && !near; ++dx)
+      for (std::int64_t dy = -1; dy <= 1 && !near; ++dy)
+        for (std::int64_t dz = -1; dz <= 1 && !near; ++dz) {
+          const auto found = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (found == cells.end()) continue;
+          for (const auto& v : found->second) {
+            const double d2 = (p[0] - v[0]) * (p[0] - v[0]) + (p[1] - v[1]) * (p[1] - v[1]) + (p[2] - v[2]) * (p[2] - v[2]);
+            if (d2 <= radius * radius) {
+              near = true;
+              break;
+            }
+          }
+        }
+    if (!near) continue;
+    kept.records.insert(kept.records.end(), p, p + layout.doubles);
+    kept.tile.push_back(region.tile[i]);
+    kept.record.push_back(region.record[i]);
+    kept.extra.insert(kept.extra.end(), region.extra.begin() + std::ptrdiff_t(i * extra),
+                      region.extra.begin() + std::ptrdiff_t((i + 1) * extra));
+  }
+  return kept;
+}
+
 // Places on the crest the grown vertices that lie in tile `t`.
 template <class ConcurrencyTag>
 void crest_tile(const Tile_run_files& run, std::size_t t)
@@ -116,8 +164,9 @@ void crest_tile(const Tile_run_files& run, std::size_t t)
   if (!mine.empty()) {
     const double radius = p.neighbor_radius;
     const Box loaded = run.plan.tiles[t].expanded(radius * (1 + 1e-6));
-    const Region region =
-      read_region(run.folder, run.plan, run.layout, t, loaded, "fit", "normals", sizeof(Normal_record));
+    const Region region = near_vertices(
+      read_region(run.folder, run.plan, run.layout, t, loaded, "fit", "normals", sizeof(Normal_record)), run.layout,
+      grown, mine, radius * (1 + 1e-6));
     const Tile_points tp = make_tile_points<ConcurrencyTag>(region, run.layout, run.plan, t, loaded);
     std::vector<std::vector<std::uint8_t>> flips(run.plan.size());
     for (int u : run.plan.tiles_meeting(loaded)) flips[std::size_t(u)] = load_flips(run, std::size_t(u));
@@ -152,11 +201,14 @@ Network chain_tiled(const Tile_run_files& run)
   const Detection_parameters p = load_parameters(run.file("parameters.txt"));
   Network curves = load_polylines(run.file("grown.bin"));
   std::vector<Typed_point> candidates;
+  std::size_t features = 0;
   for (std::size_t t = 0; t < run.plan.size(); ++t) {
     Input_file in(run.file("crest", t, "bin"));
     for (const Placed_vertex& v : in.read_vector<Placed_vertex>())
       curves.polylines.at(v.curve).at(v.vertex) = Point_3(v.p[0], v.p[1], v.p[2]);
-    load_filter_part(run, t, nullptr, &candidates);
+    std::vector<Curvature_record> tile_features;
+    load_filter_part(run, t, &tile_features, &candidates);
+    features += tile_features.size();
   }
   const Global_order order(run.plan.bounds);
   order.sort<ConcurrencyTag>(candidates, [](const Typed_point& r) { return r.p; },
@@ -168,6 +220,8 @@ Network chain_tiled(const Tile_run_files& run)
     types.push_back(Feature_type(c.type));
   }
   curves.statistics.grown_polylines = curves.polylines.size();
+  curves.statistics.candidates = candidates.size();
+  curves.statistics.feature_points = features;
   chain_on_surface<ConcurrencyTag>(points, types, p, curves);
   curves.statistics.parameters = p;
   return curves;

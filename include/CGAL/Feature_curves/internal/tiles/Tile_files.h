@@ -66,7 +66,7 @@ public:
       ::close(fd);
       throw Tile_file_error("cannot write '" + path + "': " + std::strerror(errno));
     }
-    std::setvbuf(m_file, nullptr, _IOFBF, 1 << 20);
+    std::setvbuf(m_file, nullptr, _IOFBF, 1 << 16);
   }
   Output_file(const Output_file&) = delete;
   Output_file& operator=(const Output_file&) = delete;
@@ -190,12 +190,13 @@ struct Record_layout
   std::size_t bytes() const { return doubles * sizeof(double); }
 };
 
-// Appends the input's points to one unsorted file per tile.
+// Appends the input's points to one unsorted file per tile, through a
+// buffer of its own per tile.
 class Tile_binner
 {
 public:
   Tile_binner(const std::string& folder, const Tile_plan& plan, Record_layout layout)
-    : m_plan(plan), m_layout(layout), m_counts(plan.size(), 0)
+    : m_plan(plan), m_layout(layout), m_counts(plan.size(), 0), m_buffers(plan.size())
   {
     for (std::size_t t = 0; t < plan.size(); ++t)
       m_files.push_back(std::make_unique<Output_file>(tile_file(folder, "unsorted", t, "pts")));
@@ -203,29 +204,41 @@ public:
 
   void add(const double* xyz, const double* normal)
   {
-    const int t = m_plan.tile_of(xyz);
-    double record[6];
-    std::copy(xyz, xyz + 3, record);
-    if (m_layout.doubles == 6) std::copy(normal, normal + 3, record + 3);
-    m_files[std::size_t(t)]->write(record, m_layout.bytes());
-    ++m_counts[std::size_t(t)];
+    const std::size_t t = std::size_t(m_plan.tile_of(xyz));
+    std::vector<double>& buffer = m_buffers[t];
+    buffer.insert(buffer.end(), xyz, xyz + 3);
+    if (m_layout.doubles == 6) buffer.insert(buffer.end(), normal, normal + 3);
+    ++m_counts[t];
+    if (buffer.size() >= flush_doubles) flush(t);
   }
 
   std::vector<std::uint64_t> commit()
   {
-    for (auto& f : m_files) f->commit();
+    for (std::size_t t = 0; t < m_files.size(); ++t) {
+      flush(t);
+      m_files[t]->commit();
+    }
     return m_counts;
   }
 
 private:
+  static constexpr std::size_t flush_doubles = 1 << 15;
+
+  void flush(std::size_t t)
+  {
+    m_files[t]->write(m_buffers[t].data(), m_buffers[t].size() * sizeof(double));
+    m_buffers[t].clear();
+  }
+
   const Tile_plan& m_plan;
   Record_layout m_layout;
   std::vector<std::unique_ptr<Output_file>> m_files;
   std::vector<std::uint64_t> m_counts;
+  std::vector<std::vector<double>> m_buffers;
 };
 
 // Sorts the unsorted points of tile `t` by block (keeping the input order
-// within a block), into its point file and its block offsets.
+// within a block: a counting sort), into its point file and its block offsets.
 inline void sort_tile_file(const std::string& folder, const Tile_plan& plan, Record_layout layout, std::size_t t)
 {
   const std::string unsorted = tile_file(folder, "unsorted", t, "pts");
@@ -233,16 +246,16 @@ inline void sort_tile_file(const std::string& folder, const Tile_plan& plan, Rec
   const std::size_t n = records.size() / layout.doubles;
   Block_grid grid{plan.tiles[t]};
   std::vector<std::uint32_t> block(n);
-  for (std::size_t i = 0; i < n; ++i) block[i] = grid.block_of(&records[i * layout.doubles]);
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return block[a] < block[b]; });
+  std::vector<std::uint64_t> offsets(Block_grid::blocks() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    block[i] = grid.block_of(&records[i * layout.doubles]);
+    ++offsets[block[i] + 1];
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<std::uint64_t> next(offsets.begin(), offsets.end() - 1);
   std::vector<double> sorted(records.size());
   for (std::size_t i = 0; i < n; ++i)
-    std::copy_n(&records[std::size_t(order[i]) * layout.doubles], layout.doubles, &sorted[i * layout.doubles]);
-  std::vector<std::uint64_t> offsets(Block_grid::blocks() + 1, 0);
-  for (std::uint32_t b : block) ++offsets[b + 1];
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    std::copy_n(&records[i * layout.doubles], layout.doubles, &sorted[next[block[i]]++ * layout.doubles]);
   write_file(tile_file(folder, "tile", t, "pts"), sorted);
   write_file(tile_file(folder, "tile", t, "blocks"), offsets);
   std::remove(unsorted.c_str());

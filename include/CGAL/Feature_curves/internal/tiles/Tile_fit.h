@@ -29,14 +29,13 @@ namespace internal {
 namespace tiles {
 
 // The halo phase 1 starts from on tile `t`: the largest distance to the
-// k-th neighbour that the scale step measured there (for a larger k, grown
-// as the square root of k), plus two spacings, so that a band of the
-// neighbours' points has exact fits here too (the votes).
+// 6th neighbour that the scale step measured there, grown for k neighbours
+// (on a surface, as the square root of k, with a margin of a half), plus two
+// spacings, so that a band of the neighbours' points has exact fits here too
+// (the votes).  Where it falls short, fit_tile() grows it.
 inline double fit_halo(const Scale_part& scale, const Detection_parameters& p, std::size_t graph_k)
 {
-  double radius = scale.largest_radius;
-  if (graph_k > p.scale_neighbors) radius *= 1.2 * std::sqrt(double(graph_k) / double(p.scale_neighbors));
-  return radius + 2 * p.average_spacing;
+  return 1.5 * scale.largest_radius * std::sqrt(double(graph_k) / 7.0) + 2 * p.average_spacing;
 }
 
 // The connected pieces of the graph that the orientation's spanning tree

@@ -96,7 +96,8 @@ Tile_points make_tile_points(const Region& region, Record_layout layout, const T
   });
   Tile_points tp;
   std::uint64_t own_records = 0;
-  for (std::uint32_t t : region.tile) own_records += t == tile;
+  for (std::size_t i = 0; i < region.size(); ++i)
+    if (region.tile[i] == tile) own_records = std::max<std::uint64_t>(own_records, region.record[i] + 1);
   tp.own_record_point.assign(own_records, 0);
   const double* previous = nullptr;
   for (std::uint32_t i : items) {

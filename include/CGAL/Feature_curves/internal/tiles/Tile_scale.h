@@ -11,7 +11,9 @@
 #include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Curvature_estimation.h>
+#include <CGAL/Feature_curves/internal/Kd_tree.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
+#include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/Feature_curves/internal/Resolve_parameters.h>
 #include <CGAL/Feature_curves/internal/User_input.h>
@@ -125,9 +127,11 @@ inline double grown_halo(double halo, double largest, const Box& bounds)
 }
 
 // The tile's part of the scale: the sum of its own points' spacing terms
-// (as Neighbor_graph::average_spacing computes them), their number, the
-// noise residuals at its samples, and the largest distance to the k-th
-// neighbour (what the halo of phase 1 needs).
+// (as Neighbor_graph::average_spacing computes them, from their 6 nearest
+// neighbours), their number, the noise residuals at its samples (fits to
+// their `first_k` nearest neighbours), and the largest distance to the 6th
+// neighbour (what the halo of phase 1 starts from).  Only the tile's own
+// points are searched, and only 7 neighbours of each but the samples.
 struct Scale_part
 {
   double points = 0, spacing_sum = 0, largest_radius = 0, halo = 0;
@@ -138,7 +142,7 @@ template <class ConcurrencyTag>
 void scale_tile(const Tile_run_files& run, std::size_t t)
 {
   const Scale_settings settings = Scale_settings::load(run.file("scale_settings.txt"));
-  const std::size_t k = std::max<std::size_t>(settings.first_k, 7);
+  const std::size_t graph_k = std::max<std::size_t>(settings.first_k, 7);
   Scale_part part;
   double halo = settings.halo;
   for (;;) {
@@ -146,36 +150,70 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
     part.points = double(tp.own);
     part.halo = halo;
     if (tp.own == 0) break;
-    Neighbor_graph<Kernel> graph;
-    Progress silent;
-    graph.template build<ConcurrencyTag>(tp.points, k, silent);
     const Box loaded = run.plan.tiles[t].expanded(halo);
     const bool everything = holds_everything(loaded, run.plan.bounds);
-    const Neighbourhood_check check =
-      check_neighbourhoods(tp, graph, everything ? graph.k() : std::min<std::uint64_t>(k, run.plan.input_points), t);
-    if (!check.exact && !everything) {
-      halo = grown_halo(halo, check.largest, run.plan.bounds);
+    // The whole cloud's graph has rows of graph_k (fewer on a tiny cloud);
+    // the spacing reads their first 7 points, the noise their first first_k.
+    const std::size_t rows = std::min<std::uint64_t>(graph_k, everything ? tp.size() : run.plan.input_points);
+    const std::size_t spacing_k = std::min<std::size_t>(7, rows);
+    if (tp.size() < rows && !everything) {
+      halo = grown_halo(halo, HUGE_VAL, run.plan.bounds);
       continue;
     }
-    part.largest_radius = check.largest;
-    // Spacing terms, summed in the tile's order.
-    const std::size_t count = std::min<std::size_t>(6, graph.k() - 1);
-    const std::size_t noise_k = std::min(settings.first_k, graph.k());
+    const Kd_tree tree(tp.points, ConcurrencyTag());
+    std::vector<std::uint32_t> own;
+    for (std::uint32_t i = 0; i < tp.size(); ++i)
+      if (tp.is_own(i, t)) own.push_back(i);
+    std::vector<double> terms(own.size(), 0), radius(own.size(), 0);
+    const std::size_t count = spacing_k - 1;
+    auto row_of = [&](std::uint32_t i, std::size_t k, std::vector<std::uint32_t>& row) {
+      thread_local std::vector<Kd_tree::Neighbor> best;
+      thread_local std::vector<std::uint32_t> found;
+      const Point_3& q = tp.points[i];
+      tree.nearest({q.x(), q.y(), q.z()}, k, best, found);
+      row.clear();
+      row.push_back(i);
+      for (std::size_t j = 0; j < found.size() && row.size() < k; ++j)
+        if (found[j] != i) row.push_back(found[j]);
+    };
+    for_each_block<ConcurrencyTag>(own.size(), 1024, [&](std::size_t begin, std::size_t end) {
+      std::vector<std::uint32_t> row;
+      for (std::size_t o = begin; o < end; ++o) {
+        const std::uint32_t i = own[o];
+        row_of(i, spacing_k, row);
+        double sum = 0;
+        for (std::size_t j = 1; j <= count; ++j)
+          sum += std::sqrt(CGAL::to_double((tp.points[i] - tp.points[row[j]]).squared_length()));
+        terms[o] = count >= 1 ? sum / double(count + 1) : 0.0;
+        radius[o] = distance(tp.points[i], tp.points[row.back()]);
+      }
+    });
+    bool exact = true;
+    for (std::size_t o = 0; o < own.size(); ++o) {
+      part.largest_radius = std::max(part.largest_radius, radius[o]);
+      if (!(radius[o] < tp.clearance[own[o]])) exact = false;
+    }
+    // The noise samples need first_k neighbours inside the loaded points too.
+    const std::size_t noise_k = std::min(settings.first_k, rows);
+    std::vector<std::vector<std::uint32_t>> sample_rows;
+    for (std::size_t o = 0; o < own.size() && noise_k > 6; o += settings.sample_step) {
+      sample_rows.emplace_back();
+      row_of(own[o], noise_k, sample_rows.back());
+      if (!(distance(tp.points[own[o]], tp.points[sample_rows.back().back()]) < tp.clearance[own[o]])) exact = false;
+    }
+    if (!exact && !everything) {
+      halo = grown_halo(halo, part.largest_radius * std::sqrt(double(graph_k) / 7.0), run.plan.bounds);
+      part.largest_radius = 0;
+      continue;
+    }
+    for (double term : terms) part.spacing_sum += term;
     const Same_side_rows<Kernel> same_side(tp.normals.empty() ? nullptr : &tp.normals);
     const Fit_settings quadric;
-    std::uint64_t rank = 0;
-    for (std::size_t i = 0; i < tp.size(); ++i) {
-      if (!tp.is_own(i, t)) continue;
-      if (count >= 1) {
-        double row = 0;
-        for (std::size_t j = 1; j <= count; ++j)
-          row += std::sqrt(CGAL::to_double((tp.points[i] - tp.points[graph.neighbors(i)[j]]).squared_length()));
-        part.spacing_sum += row / double(count + 1);
-      }
-      if (rank++ % settings.sample_step != 0 || noise_k <= 6) continue;
+    for (std::size_t s = 0; s < sample_rows.size(); ++s) {
       std::vector<std::uint32_t> scratch;
       std::size_t kept = noise_k;
-      const std::uint32_t* row = same_side(std::uint32_t(i), graph.neighbors(i), kept, scratch);
+      const std::uint32_t i = own[s * settings.sample_step];
+      const std::uint32_t* row = same_side(i, sample_rows[s].data(), kept, scratch);
       if (kept <= 6) continue;
       double residual = -1;
       fit_jet_at<Kernel>(row, tp.points, kept, quadric, &residual);
