@@ -40,7 +40,7 @@ int main(int argc, char* argv[])
 
   //! [Fit]
   const FC::Feature_curve_network<Kernel> curves = FC::detect_feature_curves(points);
-  const double spacing = curves.statistics.average_spacing; // the unit of the tolerance
+  const double spacing = curves.statistics.parameters.average_spacing; // the unit of the tolerance
   const FC::Parametric_curve_network<Kernel> fitted = FC::fit_parametric_curves(
     curves, spacing,
     FC::parameters::combine(FC::parameters::fitting_tolerance(2.0), FC::parameters::corner_angle(45.0)));
