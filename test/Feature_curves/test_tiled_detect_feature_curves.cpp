@@ -8,6 +8,7 @@
 #include <CGAL/Feature_curves/compute_principal_curvatures.h>
 #include <CGAL/Feature_curves/filter_feature_candidates.h>
 #include <CGAL/Feature_curves/grow_feature_curves.h>
+#include <CGAL/Feature_curves/resolve_detection_parameters.h>
 #include <CGAL/Feature_curves/select_feature_candidates.h>
 #include <CGAL/Feature_curves/tiled_detect_feature_curves.h>
 
@@ -123,6 +124,13 @@ Comparison expect_tiled_equals_whole(const std::vector<Point_3>& points, const F
   for (std::size_t t = 0; t < run.size(); ++t) run.crest(t);
   const Network tiled = run.chain();
 
+  // The parameters resolved from the tiles' parts are the whole cloud's, to
+  // the last bit (the spacing is an exact sum, whatever the order of its terms).
+  const FC::Detection_parameters q = FC::resolve_detection_parameters(same);
+  EXPECT_EQ(p.average_spacing, q.average_spacing) << what;
+  EXPECT_EQ(p.neighbor_radius, q.neighbor_radius) << what;
+  EXPECT_EQ(p.number_of_neighbors, q.number_of_neighbors) << what;
+  EXPECT_EQ(p.ridge_threshold, q.ridge_threshold) << what;
   const Whole_run whole = run_whole(same, p);
   EXPECT_FALSE(whole.curves.polylines.empty()) << what;
   EXPECT_EQ(tiled.statistics.candidates, whole.candidates) << what;

@@ -6,6 +6,7 @@
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Feature_curves/internal/Default_init_allocator.h>
+#include <CGAL/Feature_curves/internal/Exact_sum.h>
 #include <CGAL/Feature_curves/internal/Kd_tree.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
@@ -74,9 +75,10 @@ public:
   // The average, over all points, of the distances to their `count` nearest
   // other points and to themselves (zero), as
   // `CGAL::compute_average_spacing(points, count)` defines it (for k > count).
-  // The terms are computed in parallel with Parallel_tag, and summed in
-  // index order: the same value, to the last bit, with either tag and as
-  // before the terms were parallel (the curves are sensitive to it).
+  // The terms are computed in parallel with Parallel_tag, and summed
+  // exactly (rounded once): the same value, to the last bit, with either tag
+  // and when a tiled run sums the same terms tile by tile (the curves are
+  // sensitive to it).
   template <class ConcurrencyTag = CGAL::Sequential_tag>
   FT average_spacing(const std::vector<Point_3>& points, std::size_t count = 6) const
   {
@@ -91,9 +93,9 @@ public:
         terms[i] = row / double(count + 1);
       }
     });
-    double sum = 0;
-    for (double t : terms) sum += t;
-    return FT(sum / double(size()));
+    Exact_sum sum;
+    for (double t : terms) sum.add(t);
+    return FT(sum.value() / double(size()));
   }
 
 private:

@@ -11,6 +11,7 @@
 #include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Curvature_estimation.h>
+#include <CGAL/Feature_curves/internal/Exact_sum.h>
 #include <CGAL/Feature_curves/internal/Kd_tree.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
@@ -126,7 +127,7 @@ inline double grown_halo(double halo, double largest, const Box& bounds)
   return std::isfinite(h) ? h : 2 * bounds.diagonal();
 }
 
-// The tile's part of the scale: the sum of its own points' spacing terms
+// The tile's part of the scale: the exact sum of its own points' spacing terms
 // (as Neighbor_graph::average_spacing computes them, from their 6 nearest
 // neighbours), their number, the noise residuals at its samples (fits to
 // their `first_k` nearest neighbours), and the largest distance to the 6th
@@ -134,7 +135,8 @@ inline double grown_halo(double halo, double largest, const Box& bounds)
 // points are searched, and only 7 neighbours of each but the samples.
 struct Scale_part
 {
-  double points = 0, spacing_sum = 0, largest_radius = 0, halo = 0;
+  double points = 0, largest_radius = 0, halo = 0;
+  std::vector<double> spacing_partials; // of Exact_sum
   std::vector<double> residuals;
 };
 
@@ -206,7 +208,9 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
       part.largest_radius = 0;
       continue;
     }
-    for (double term : terms) part.spacing_sum += term;
+    Exact_sum spacing;
+    for (double term : terms) spacing.add(term);
+    part.spacing_partials = spacing.partials();
     const Same_side_rows<Kernel> same_side(tp.normals.empty() ? nullptr : &tp.normals);
     const Fit_settings quadric;
     for (std::size_t s = 0; s < sample_rows.size(); ++s) {
@@ -222,8 +226,9 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
     break;
   }
   Output_file out(run.file("scale", t, "bin"));
-  const std::vector<double> head = {part.points, part.spacing_sum, part.largest_radius, part.halo};
+  const std::vector<double> head = {part.points, part.largest_radius, part.halo};
   out.write_vector(head);
+  out.write_vector(part.spacing_partials);
   out.write_vector(part.residuals);
   out.commit();
 }
@@ -234,9 +239,9 @@ inline Scale_part load_scale_part(const Tile_run_files& run, std::size_t t)
   const std::vector<double> head = in.read_vector<double>();
   Scale_part part;
   part.points = head.at(0);
-  part.spacing_sum = head.at(1);
-  part.largest_radius = head.at(2);
-  part.halo = head.at(3);
+  part.largest_radius = head.at(1);
+  part.halo = head.at(2);
+  part.spacing_partials = in.read_vector<double>();
   part.residuals = in.read_vector<double>();
   return part;
 }
@@ -250,18 +255,19 @@ Detection_parameters resolve_tiled_parameters(const Tile_run_files& run, const N
   bool adaptive = true;
   resolve_fit(np, p, adaptive);
   const Scale_settings settings = Scale_settings::load(run.file("scale_settings.txt"));
-  double points = 0, sum = 0;
+  double points = 0;
+  Exact_sum sum;
   std::vector<double> residuals;
   for (std::size_t t = 0; t < run.plan.size(); ++t) {
     const Scale_part part = load_scale_part(run, t);
     points += part.points;
-    sum += part.spacing_sum;
+    sum.add_partials(part.spacing_partials);
     residuals.insert(residuals.end(), part.residuals.begin(), part.residuals.end());
   }
   const std::size_t n = std::size_t(points);
   check_enough_points(n, p.degree_fitting);
   p.scale_neighbors = std::min(std::max<std::size_t>(settings.first_k, 7), n);
-  p.average_spacing = sum / points;
+  p.average_spacing = sum.value() / points;
   p.noise = 0;
   if (std::min(settings.first_k, p.scale_neighbors) > 6 && !residuals.empty()) {
     std::nth_element(residuals.begin(), residuals.begin() + std::ptrdiff_t(residuals.size() / 2), residuals.end());
