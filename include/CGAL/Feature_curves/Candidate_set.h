@@ -47,7 +47,7 @@ public:
       m_neighbor_radius(neighbor_radius)
   {}
 
-#ifndef DOXYGEN_RUNNING
+  /// \cond
   // The same with its grid in `frame` (a tiled run gives each tile the frame
   // of the whole cloud's candidates, so that balls list them in its order).
   Candidate_set(const std::vector<Point_3>& points,
@@ -59,7 +59,7 @@ public:
       m_radius(correlation_radius), m_ratio(ellipsoid_ratio), m_threshold(correlation_threshold),
       m_neighbor_radius(neighbor_radius)
   {}
-#endif
+  /// \endcond
 
   /// Position of point `i`.
   const Point_3& point(std::size_t i) const { return m_points[i]; }

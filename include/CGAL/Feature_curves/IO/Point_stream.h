@@ -27,6 +27,7 @@ namespace IO {
 class Read_error : public std::runtime_error
 {
 public:
+  /// An error with the message `message`.
   explicit Read_error(const std::string& message) : std::runtime_error(message) {}
 };
 
