@@ -117,6 +117,21 @@ inline void check_dependent_options(const Options& options)
                       "--parametric-polylines FILE");
 }
 
+// The options of a tiled run: no output that needs the points in memory, and
+// what a single step needs.
+inline void check_tile_options(const Options& options)
+{
+  const Tile_options& t = options.tiles;
+  if (!options.points_output.empty() || !options.render_output.empty())
+    throw Usage_error("--points and --render need the points in memory: not with --tiles, --tile-points or "
+                      "--tile-step");
+  const std::string& s = t.step;
+  const bool per_tile = s == "sort" || s == "scale" || s == "fit" || s == "filter" || s == "crest";
+  if (per_tile && t.tile < 0) throw Usage_error("option --tile-step " + s + " needs --tile T");
+  if (!per_tile && t.tile >= 0) throw Usage_error("option --tile needs --tile-step sort, scale, fit, filter or crest");
+  if (!s.empty() && t.directory.empty()) throw Usage_error("option --tile-step needs --tile-dir DIR");
+}
+
 } // namespace internal
 
 /// \throws Usage_error if the input or every output is missing (not needed with
@@ -128,7 +143,14 @@ inline void check_dependent_options(const Options& options)
 inline void check_complete(const Options& options)
 {
   if (options.help || options.version) return;
-  if (options.input.empty()) throw Usage_error("missing INPUT (see --help)");
+  if (!options.tiles.enabled && (!options.tiles.directory.empty() || options.tiles.keep))
+    throw Usage_error("--tile-dir and --keep-tiles need --tiles auto, --tile-points N or --tile-step");
+  if (options.tiles.enabled || options.tiles.tile >= 0) internal::check_tile_options(options);
+  // A step of a tiled run but the first and the last reads and writes only tile files.
+  const std::string& step = options.tiles.step;
+  if (!step.empty() && step != "plan" && step != "chain") return;
+  if (options.input.empty() && step != "chain") throw Usage_error("missing INPUT (see --help)");
+  if (step == "plan") return;
   const auto files = options.output_files();
   if (files.empty())
     throw Usage_error("missing -o OUTPUT.polylines.txt, or another output (--ply, --obj, --parametric, "

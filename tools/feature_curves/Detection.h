@@ -60,16 +60,14 @@ Used_value used(const std::optional<T>& given, double value)
   return {value, !given.has_value()};
 }
 
-// Every parameter is passed as a std::optional: an empty one means the
-// library's default, so one parameter pack serves every command line.
-template <class ConcurrencyTag, class Policy>
-void detect(const Point_set& points, const Parameters& p, const Policy& policy,
-            const std::function<bool(double)>& callback, Detection& d)
+// The named parameters of the options.  Every parameter is passed as a
+// std::optional: an empty one means the library's default, so one parameter
+// pack serves every command line; `extra` (the output maps) are appended.
+template <class Policy, class... Extra>
+auto named_parameters(const Parameters& p, const Policy& policy, const std::function<bool(double)>& callback,
+                      const Extra&... extra)
 {
-  d.candidates.assign(points.size(), fc::Feature_type::NONE);
-  d.features.assign(points.size(), fc::Feature_type::NONE);
-  d.curvatures.assign(points.size(), fc::Principal_curvatures<Kernel>());
-  const auto np = fcp::combine(
+  return fcp::combine(
     CGAL::parameters::degree_fitting(p.degree_fitting).degree_monge(p.degree_monge).neighbor_radius(p.neighbor_radius)
       .callback(callback),
     fcp::number_of_neighbors(p.number_of_neighbors), fcp::neighbor_radius_factor(p.neighbor_radius_factor),
@@ -77,17 +75,13 @@ void detect(const Point_set& points, const Parameters& p, const Policy& policy,
     fcp::correlation_threshold(p.correlation_threshold), fcp::correlation_radius(p.correlation_radius),
     fcp::ellipsoid_ratio(p.ellipsoid_ratio), fcp::gap_cone_angle(p.gap_cone_angle),
     fcp::maximum_gap_length(p.maximum_gap_length), fcp::minimum_curve_length(p.minimum_curve_length),
-    fcp::join_t_junctions(p.join_t_junctions), fcp::neighborhood_policy(policy),
-    fcp::candidate_map(CGAL::make_property_map(d.candidates)),
-    fcp::feature_point_map(CGAL::make_property_map(d.features)),
-    fcp::principal_curvatures_map(CGAL::make_property_map(d.curvatures)));
-  d.network = fc::detect_feature_curves<ConcurrencyTag>(points, np);
-  const fc::Detection_statistics& s = d.network.statistics;
-  if (s.interrupted) return;
+    fcp::join_t_junctions(p.join_t_junctions), fcp::neighborhood_policy(policy), extra...);
+}
 
-  // Every value as the library resolved it.
-  const fc::Detection_parameters& r = s.parameters;
-  Used_parameters& u = d.used;
+// Every value as the library resolved it (`r`), and whether it was the default.
+inline Used_parameters used_parameters(const Parameters& p, const fc::Detection_parameters& r)
+{
+  Used_parameters u;
   u.number_of_neighbors = used(p.number_of_neighbors, double(r.number_of_neighbors));
   u.degree_fitting = used(p.degree_fitting, double(r.degree_fitting));
   u.degree_monge = used(p.degree_monge, double(r.degree_monge));
@@ -106,6 +100,22 @@ void detect(const Point_set& points, const Parameters& p, const Policy& policy,
   u.join_t_junctions_default = !p.join_t_junctions.has_value();
   u.incremental = p.heuristic.value_or(Heuristic::ELLIPSOID) == Heuristic::INCREMENTAL;
   u.policy_default = !p.heuristic.has_value();
+  return u;
+}
+
+template <class ConcurrencyTag, class Policy>
+void detect(const Point_set& points, const Parameters& p, const Policy& policy,
+            const std::function<bool(double)>& callback, Detection& d)
+{
+  d.candidates.assign(points.size(), fc::Feature_type::NONE);
+  d.features.assign(points.size(), fc::Feature_type::NONE);
+  d.curvatures.assign(points.size(), fc::Principal_curvatures<Kernel>());
+  const auto np = named_parameters(p, policy, callback, fcp::candidate_map(CGAL::make_property_map(d.candidates)),
+                                   fcp::feature_point_map(CGAL::make_property_map(d.features)),
+                                   fcp::principal_curvatures_map(CGAL::make_property_map(d.curvatures)));
+  d.network = fc::detect_feature_curves<ConcurrencyTag>(points, np);
+  if (d.network.statistics.interrupted) return;
+  d.used = used_parameters(p, d.network.statistics.parameters);
 }
 
 template <class ConcurrencyTag>

@@ -165,6 +165,18 @@ inline void help_running(Help_writer& h)
   h.row("--progress WHEN", "progress bar on stderr: auto (when stderr is a terminal and the run lasts more "
                            "than a second), always (on a terminal from the start, elsewhere one line per "
                            "tenth, 10% to 100%), never [default: auto]");
+  h.row("--tiles auto", "read and process INPUT (.xyz, .pwn or .ply) tile by tile from files, in the memory "
+                       "of one tile, for clouds larger than memory; the curves are those of a run on the whole "
+                       "cloud (see doc/Feature_curves/tiles.md); not with --points or --render");
+  h.row("--tile-points N", "tiles of about N points (implies --tiles) [default: 4000000]");
+  h.row("--tile-dir DIR", "the folder of the tile files, which need about 2 x 24 + 32 bytes a point (48 more "
+                          "with normals); checked before the run [default: OUTPUT.tiles beside the first output]");
+  h.row("--keep-tiles", "leave the tile files (else removed at the end, also on failure)");
+  h.row("--tile-step STEP", "run one step of a tiled run on the files of --tile-dir, for a distributed driver "
+                            "(see doc/Feature_curves/tiles.md): plan, sort, scale, resolve, fit, orient, filter, grow, "
+                            "crest, chain (chain writes the outputs); sort, scale, fit, filter and crest need "
+                            "--tile T");
+  h.row("--tile T", "the tile of a per-tile --tile-step, from 0");
   h.row("-q, --quiet", "print nothing but errors: no report, no progress bar, no notes");
   h.row("--version", "print the version and exit");
   h.row("-h, --help", "print this help and exit");

@@ -110,6 +110,17 @@ struct Render_options
   std::string curve_types_file; ///< --render-curve-types: the types of those polylines
 };
 
+/// The tiled, out-of-core run (`--tiles`) and its steps for a distributed driver.
+struct Tile_options
+{
+  bool enabled = false;        ///< --tiles auto, or --tile-points N
+  std::uint64_t tile_points = 0; ///< --tile-points: target points per tile (0: the library's default)
+  std::string directory;       ///< --tile-dir: the tile files (default: OUTPUT.tiles beside the first output)
+  bool keep = false;           ///< --keep-tiles
+  std::string step;            ///< --tile-step: one step of a distributed run (plan, sort, ..., chain)
+  long long tile = -1;         ///< --tile: the tile of a per-tile step
+};
+
 /// Everything the tool needs to run.
 struct Options
 {
@@ -132,6 +143,7 @@ struct Options
   bool sequential = false;  ///< Sequential_tag instead of Parallel_if_available_tag
   Progress_mode progress = Progress_mode::AUTO;
   Render_options render;
+  Tile_options tiles;
   Parameters parameters;
   Fitting_parameters fitting;
   std::vector<std::string> notes; ///< remarks for the user (e.g. ignored keys)

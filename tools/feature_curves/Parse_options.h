@@ -212,9 +212,44 @@ inline bool parse_picture_option(Option_argument& a, Render_options& r)
   return true;
 }
 
+// The options of the tiled run; false if `a` is none.
+inline bool parse_tile_option(Option_argument& a, Tile_options& t)
+{
+  auto count = [&](long long least, const char* what) {
+    namespace io = CGAL::Feature_curves::IO::internal;
+    const std::string v = a.value();
+    long long n = 0;
+    if (io::parse_integer(v, n) != Number_status::OK || n < least)
+      throw Usage_error("option " + a.name() + " needs " + what + ", got " + quote(v));
+    return n;
+  };
+  if (a.is({"--tiles"})) {
+    a.choice({"auto"});
+    t.enabled = true;
+  } else if (a.is({"--tile-points"})) {
+    t.tile_points = std::uint64_t(count(1, "a positive number of points"));
+    t.enabled = true;
+  } else if (a.is({"--tile-dir"})) {
+    t.directory = a.file();
+  } else if (a.is({"--keep-tiles"})) {
+    a.no_value();
+    t.keep = true;
+  } else if (a.is({"--tile-step"})) {
+    static const char* steps[] = {"plan", "sort", "scale", "resolve", "fit", "orient", "filter", "grow", "crest", "chain"};
+    t.step = steps[a.choice({"plan", "sort", "scale", "resolve", "fit", "orient", "filter", "grow", "crest", "chain"})];
+    t.enabled = true;
+  } else if (a.is({"--tile"})) {
+    t.tile = count(0, "a tile number");
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // --progress, the options of the fit and the detection parameters; false if `a` is none.
 inline bool parse_run_option(Option_argument& a, Options& o)
 {
+  if (parse_tile_option(a, o.tiles)) return true;
   if (a.is({"--progress"})) {
     static const Progress_mode modes[] = {Progress_mode::AUTO, Progress_mode::ALWAYS, Progress_mode::NEVER};
     o.progress = modes[a.choice({"auto", "always", "never"})];

@@ -19,6 +19,7 @@
 #include "Progress_bar.h"
 #include "Report.h"
 #include "Summary_json.h"
+#include "Tiled_detection.h"
 #include "Types.h"
 
 #include <CGAL/Feature_curves/IO/write_polylines.h>
@@ -138,7 +139,8 @@ std::unique_ptr<Progress_bar> make_progress_bar(const Options& options)
   return std::make_unique<Progress_bar>(std::cerr, Progress_bar::Style::TERMINAL, 1.0);
 }
 
-// The detection, with the progress bar and Ctrl-C.
+// The detection (on the points, or tile by tile from INPUT), with the
+// progress bar and Ctrl-C.
 Detection run_detection(const Options& options, const Point_set& points)
 {
   std::signal(SIGINT, on_signal);
@@ -150,8 +152,13 @@ Detection run_detection(const Options& options, const Point_set& points)
     if (shown) shown->update(advancement);
     return !interrupt_requested.load();
   };
-  if (options.sequential) detect<CGAL::Sequential_tag>(points, options.parameters, callback, d);
-  else detect<CGAL::Parallel_if_available_tag>(points, options.parameters, callback, d);
+  if (options.tiles.enabled) {
+    if (options.sequential) detect_tiled<CGAL::Sequential_tag>(options, callback, d);
+    else detect_tiled<CGAL::Parallel_if_available_tag>(options, callback, d);
+  } else {
+    if (options.sequential) detect<CGAL::Sequential_tag>(points, options.parameters, callback, d);
+    else detect<CGAL::Parallel_if_available_tag>(points, options.parameters, callback, d);
+  }
   if (bar) bar->finish(!d.network.statistics.interrupted);
   if (d.network.statistics.interrupted || interrupt_requested.load()) throw Interrupted();
   return d;
@@ -218,13 +225,21 @@ int run(const std::vector<std::string>& arguments)
     std::cout << "feature_curves " << FEATURE_CURVES_VERSION << " (CGAL " << CGAL_VERSION_STR << ")\n";
     return 0;
   }
+  // A step of a distributed tiled run: only the last writes the outputs.
+  Detection step;
+  if (!options.tiles.step.empty()) {
+    const bool curves = options.sequential ? run_tile_step<CGAL::Sequential_tag>(options, step, std::cout)
+                                           : run_tile_step<CGAL::Parallel_if_available_tag>(options, step, std::cout);
+    if (!curves) return 0;
+  }
   const Clock::time_point reading_start = Clock::now();
-  const Point_set points = read_input(options.input);
+  // A tiled run reads INPUT itself, tile by tile.
+  const Point_set points = options.tiles.enabled ? tiled_input(options) : read_input(options.input);
   const double reading_seconds = seconds_since(reading_start);
   const Network given = read_given_curves(options);
   Outputs outputs(options);
 
-  const Detection d = run_detection(options, points);
+  const Detection d = options.tiles.step.empty() ? run_detection(options, points) : step;
   if (!options.quiet) report(std::cout, options, points, d.network);
   const Network& n = d.network;
   Fitting fitting;
@@ -272,6 +287,10 @@ int main(int argc, char* argv[])
     return fail(Exit_status::USAGE, e.what());
   } catch (const Input_error& e) {
     return fail(Exit_status::INPUT, e.what());
+  } catch (const fc::IO::Read_error& e) {
+    return fail(Exit_status::INPUT, e.what());
+  } catch (const fc::Tile_file_error& e) {
+    return fail(Exit_status::OUTPUT, e.what());
   } catch (const fc::Invalid_input_error& e) {
     std::string message = e.what();
     const std::string prefix = "Feature_curves: ";

@@ -380,7 +380,11 @@ tiled_detect_feature_curves(const std::string& input, const Tiling_options& opti
   const double steps = 5.0 * double(run.size()) + 1;
   double done = 1;
   auto advance = [&] { return !callback || callback(std::min(1.0, ++done / steps)); };
-  for (std::size_t t = 0; t < run.size(); ++t) run.sort(t);
+  // The advancement: one step for the plan, then one per tile and per-tile step.
+  for (std::size_t t = 0; t < run.size(); ++t) {
+    run.sort(t);
+    if (!advance()) return interrupted;
+  }
   for (std::size_t t = 0; t < run.size(); ++t) {
     run.scale<ConcurrencyTag>(t);
     if (!advance()) return interrupted;

@@ -314,6 +314,41 @@ feature_curves_cli_test(polylines_named_ply 1 "option -o: '[^']*b.ply' ends in .
   ABSENT ${out}/b.ply ARGS cube.xyz -o ${out}/b.ply)
 feature_curves_cli_test(no_output 1 "missing -o OUTPUT.polylines.txt, or another output" ARGS cube.xyz --binary)
 
+# The tiled run (--tiles): the report and a bar of one line per tenth over the
+# tiles, the curves of the run in memory (test_feature_curves_tool compares
+# them), the tile files removed or kept; its refusals leave no output and no
+# tile file.  On the cube of 2400 points, tiles of 600 points.
+feature_curves_cli_test(tiles 0
+  "input +cube.xyz: 2400 points.*${cube_curves}, 8 junctions
+wrote +[^
+]*tiled.polylines.txt
+${tenth_lines}feature_curves \\[#+\\] 100%"
+  EXISTING ${out}/tiled.polylines.txt ABSENT ${out}/cli_tiles
+  ARGS cube.xyz -o ${out}/tiled.polylines.txt --tiles auto --tile-points 600 --tile-dir ${out}/cli_tiles
+       --progress always)
+feature_curves_cli_test(tiles_kept 0 "${cube_curves}"
+  EXISTING ${out}/kept_tiles/plan.txt ${out}/kept_tiles/parameters.txt
+  ARGS cube.pwn -o ${out}/tiled_kept.polylines.txt --tile-points 600 --tile-dir ${out}/kept_tiles --keep-tiles)
+feature_curves_cli_test(tiles_with_points 1 "--points and --render need the points in memory"
+  ARGS cube.xyz -o ${out}/x.polylines.txt --tiles auto --points ${out}/x.ply)
+feature_curves_cli_test(tiles_of_off 2 "'cube.off': a streamed input must be .xyz, .pwn or .ply"
+  ABSENT ${out}/tiled_off.polylines.txt ${out}/off_tiles
+  ARGS cube.off -o ${out}/tiled_off.polylines.txt --tiles auto --tile-dir ${out}/off_tiles)
+feature_curves_cli_test(tiles_bad_line 2 "'malformed.xyz', line 4: value 2 'x' is not a number"
+  ABSENT ${out}/tiled_bad.polylines.txt ${out}/bad_tiles
+  ARGS malformed.xyz -o ${out}/tiled_bad.polylines.txt --tiles auto --tile-dir ${out}/bad_tiles)
+feature_curves_cli_test(tiles_no_disk 4 "the tile files of 100000000000000 points need [0-9.e+]+ GB in '[^']*huge_tiles', which has [0-9.e+]+ GB free"
+  ABSENT ${out}/huge.polylines.txt ${out}/huge_tiles
+  ARGS huge_cloud.ply -o ${out}/huge.polylines.txt --tiles auto --tile-dir ${out}/huge_tiles)
+# Step by step, each step a process (as a distributed driver runs them): the
+# same curves as --tiles, byte for byte.
+add_test(NAME feature_curves_cli_tile_steps
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:feature_curves> -DINPUT=cube.xyz -DTILE_POINTS=600
+                 -DFOLDER=${out}/step_tiles -DOUTPUT=${out}/steps.polylines.txt
+                 -DREFERENCE=${out}/tiled.polylines.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tile_steps.cmake
+         WORKING_DIRECTORY ${data})
+set_tests_properties(feature_curves_cli_tile_steps PROPERTIES FIXTURES_REQUIRED feature_curves_cli_tiles TIMEOUT 120)
+
 # Atomic outputs: a failed run leaves existing files as they were and no
 # temporary file; a successful one replaces them.
 feature_curves_cli_test(refused_keeps_files 3 "neighbor_radius_factor must be positive"

@@ -87,6 +87,9 @@ file(WRITE ${data}/twice_x.ply "ply\nformat ascii 1.0\nelement vertex 1\npropert
      "property float y\nproperty float z\nend_header\n1 2 3 4\n")
 file(WRITE ${data}/truncated_binary.ply "ply\nformat binary_little_endian 1.0\nelement vertex 40\nproperty double x\n"
      "property double y\nproperty double z\nend_header\nabc")
+# A cloud of 10^14 points (only its header): no disk holds its tile files.
+file(WRITE ${data}/huge_cloud.ply "ply\nformat binary_little_endian 1.0\nelement vertex 100000000000000\n"
+     "property float x\nproperty float y\nproperty float z\nend_header\n")
 file(WRITE ${data}/bad_face.obj "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n")
 file(WRITE ${data}/given.polylines.txt "3 -20 -20 20 0 -20 20 20 -20 20\n2 -20 20 20 20 20 20\n")
 file(WRITE ${data}/given.types "ridge\nvalley\n")

@@ -675,6 +675,53 @@ TEST(ToolOptions, FittingDefaultsAgreeWithTheLibrary)
   EXPECT_EQ(corners(finer), 3u);      // and 44
 }
 
+TEST(ToolOptions, Tiles)
+{
+  const Options a = parse({"big.ply", "-o", "c.polylines.txt", "--tiles", "auto"});
+  EXPECT_TRUE(a.tiles.enabled);
+  EXPECT_EQ(a.tiles.tile_points, 0u); // the library's default
+  EXPECT_TRUE(a.tiles.directory.empty());
+  EXPECT_FALSE(a.tiles.keep);
+  EXPECT_NO_THROW(check_complete(a));
+  const Options b = parse({"big.ply", "-o", "c.polylines.txt", "--tile-points=2500000", "--tile-dir", "/scratch/t",
+                           "--keep-tiles"});
+  EXPECT_TRUE(b.tiles.enabled);
+  EXPECT_EQ(b.tiles.tile_points, 2500000u);
+  EXPECT_EQ(b.tiles.directory, "/scratch/t");
+  EXPECT_TRUE(b.tiles.keep);
+  EXPECT_NO_THROW(check_complete(b));
+  // The steps of a distributed run: the per-tile ones need their tile, all the folder.
+  const Options c = parse({"--tile-step", "fit", "--tile", "3", "--tile-dir", "t"});
+  EXPECT_EQ(c.tiles.step, "fit");
+  EXPECT_EQ(c.tiles.tile, 3);
+  EXPECT_NO_THROW(check_complete(c));
+  EXPECT_NO_THROW(check_complete(parse({"big.ply", "--tile-step", "plan", "--tile-dir", "t"})));
+  EXPECT_NO_THROW(check_complete(parse({"--tile-step", "chain", "--tile-dir", "t", "-o", "c.polylines.txt"})));
+  EXPECT_FALSE(parse({"big.ply", "-o", "c.txt"}).tiles.enabled);
+}
+
+TEST(ToolOptions, TileErrors)
+{
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+    {{"big.ply", "-o", "c.txt", "--tiles", "8"}, "option --tiles: '8' is not one of auto"},
+    {{"big.ply", "-o", "c.txt", "--tile-points", "0"}, "option --tile-points needs a positive number of points, got '0'"},
+    {{"big.ply", "-o", "c.txt", "--tile-points", "4e6"}, "needs a positive number of points, got '4e6'"},
+    {{"big.ply", "-o", "c.txt", "--tiles", "auto", "--points", "p.ply"}, "--points and --render need the points in memory"},
+    {{"big.ply", "--tiles", "auto", "--render", "r.png"}, "--points and --render need the points in memory"},
+    {{"big.ply", "-o", "c.txt", "--tile-dir", "t"}, "--tile-dir and --keep-tiles need --tiles auto"},
+    {{"big.ply", "-o", "c.txt", "--keep-tiles"}, "--tile-dir and --keep-tiles need --tiles auto"},
+    {{"--tile-step", "fit", "--tile-dir", "t"}, "option --tile-step fit needs --tile T"},
+    {{"--tile-step", "grow", "--tile", "1", "--tile-dir", "t"}, "option --tile needs --tile-step sort, scale"},
+    {{"big.ply", "-o", "c.txt", "--tile", "1"}, "option --tile needs --tile-step"},
+    {{"--tile-step", "sort", "--tile", "0"}, "option --tile-step needs --tile-dir DIR"},
+    {{"--tile-step", "crest", "--tile", "-1", "--tile-dir", "t"}, "option --tile needs a tile number, got '-1'"},
+    {{"--tile-step", "shuffle", "--tile-dir", "t"}, "option --tile-step: 'shuffle' is not one of plan, sort"},
+    {{"--tile-step", "plan", "--tile-dir", "t"}, "missing INPUT"},
+    {{"--tile-step", "chain", "--tile-dir", "t"}, "missing -o OUTPUT.polylines.txt"},
+  };
+  expect_complete_command_lines_refused(cases);
+}
+
 TEST(ToolOptions, HelpListsEveryToolOption)
 {
   const std::string help = help_text("feature_curves");
@@ -687,7 +734,8 @@ TEST(ToolOptions, HelpListsEveryToolOption)
                              "--version", "default: 800x800", "default: auto", "default: z", "default: plain",
                              "default: detected", "default: 30,20 and 210,20", "--parametric FILE",
                              "--parametric-polylines FILE", "--parametric-types FILE", "--fitting-tolerance S",
-                             "--corner-angle DEG",
+                             "--corner-angle DEG", "--tiles auto", "--tile-points N", "--tile-dir DIR",
+                             "--keep-tiles", "--tile-step STEP", "--tile T", "default: 4000000",
                              "default: 2; fitting_tolerance", "default: 45; corner_angle"})
     EXPECT_NE(flat.find(option), std::string::npos) << option;
   EXPECT_NE(help.find("\n  130  interrupted"), std::string::npos);

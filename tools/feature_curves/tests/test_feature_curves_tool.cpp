@@ -14,6 +14,7 @@
 #include "Points_ply.h"
 #include "Progress_bar.h"
 #include "Render.h"
+#include "Tiled_detection.h"
 
 #include <gtest/gtest.h>
 
@@ -30,6 +31,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -954,6 +956,82 @@ TEST(ToolInput, PlyCoordinatesOfMixedTypesAreRefused)
   const Point_set points = read_input((folder / "floats.ply").string());
   ASSERT_EQ(points.size(), 1u);
   EXPECT_EQ(points.point(*points.begin()), Point_3(1, 2, 3));
+}
+
+// ---------------------------------------------------------------- tiled run
+
+// The faces of the cube [-1, 1]^3, `n` points uniformly at random (12 creases).
+std::vector<Point_3> random_cube(std::size_t n)
+{
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Point_3> points;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int face = int(i % 6);
+    const double a = u(rng), b = u(rng), side = face % 2 ? 1.0 : -1.0;
+    points.push_back(face < 2 ? Point_3(side, a, b) : face < 4 ? Point_3(a, side, b) : Point_3(a, b, side));
+  }
+  return points;
+}
+
+double largest_distance(const Network& a, const Network& b)
+{
+  double d = 0;
+  for (std::size_t c = 0; c < a.polylines.size(); ++c)
+    for (std::size_t i = 0; i < a.polylines[c].size(); ++i)
+      d = std::max(d, std::sqrt(CGAL::squared_distance(a.polylines[c][i], b.polylines[c][i])));
+  for (std::size_t j = 0; j < a.junctions.size(); ++j)
+    d = std::max(d, std::sqrt(CGAL::squared_distance(a.junctions[j], b.junctions[j])));
+  return d;
+}
+
+// --tiles gives the curves of the run on the points in memory: the same
+// parameters to the last bit, the same counts, the same curves and junctions
+// (within 1e-9 spacings: the tool compares them as a user would, the library's
+// test compares bits).  The progress is told once per
+// tile and step, in order, up to 1; the tile files are removed.
+TEST(TiledDetection, TilesGiveTheCurvesOfTheWholeCloudWithProgressOverTheTiles)
+{
+  const fs::path folder = test_folder("tiles");
+  const std::string input = (folder / "cube.xyz").string();
+  {
+    std::ofstream out(input);
+    out.precision(17);
+    for (const Point_3& p : random_cube(6000)) out << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  Options o; // as --tile-points 1200 sets them
+  o.input = input;
+  o.output = (folder / "c.polylines.txt").string();
+  o.tiles.enabled = true;
+  o.tiles.tile_points = 1200;
+  EXPECT_EQ(tile_directory(o), (folder / "c.polylines.txt.tiles").string());
+  std::vector<double> advancement;
+  Detection tiled;
+  detect_tiled<CGAL::Parallel_if_available_tag>(o, [&](double a) { advancement.push_back(a); return true; }, tiled);
+  Detection whole;
+  detect<CGAL::Parallel_if_available_tag>(read_input(input), o.parameters, std::function<bool(double)>(), whole);
+
+  const Network& t = tiled.network;
+  const Network& w = whole.network;
+  const double s = w.statistics.parameters.average_spacing;
+  EXPECT_EQ(t.statistics.parameters.average_spacing, s);
+  EXPECT_EQ(t.statistics.input_points, 6000u);
+  EXPECT_EQ(t.statistics.candidates, w.statistics.candidates);
+  EXPECT_EQ(t.statistics.feature_points, w.statistics.feature_points);
+  EXPECT_EQ(w.size(), 12u);
+  ASSERT_EQ(t.size(), w.size());
+  EXPECT_EQ(t.types, w.types);
+  for (std::size_t c = 0; c < w.size(); ++c) ASSERT_EQ(t.polylines[c].size(), w.polylines[c].size()) << c;
+  ASSERT_EQ(t.junctions.size(), w.junctions.size());
+  EXPECT_LE(largest_distance(t, w), 1e-9 * s);
+  EXPECT_EQ(tiled.used.ridge_threshold.value, whole.used.ridge_threshold.value);
+  EXPECT_TRUE(tiled.used.ridge_threshold.is_default);
+
+  ASSERT_FALSE(advancement.empty());
+  EXPECT_TRUE(std::is_sorted(advancement.begin(), advancement.end()));
+  EXPECT_EQ(advancement.back(), 1.0);
+  EXPECT_GE(advancement.size(), 5 * 5u + 1) << "5 steps of each of at least 5 tiles of 1200 points, then the end";
+  EXPECT_FALSE(fs::exists(tile_directory(o)));
 }
 
 } // namespace

@@ -1,0 +1,45 @@
+# Runs a tiled detection step by step, as a distributed driver does
+# (cmake -DTOOL=feature_curves -DINPUT=in.xyz -DFOLDER=tiles -DTILE_POINTS=N
+#  -DOUTPUT=out.polylines.txt -DREFERENCE=ref.polylines.txt -P run_tile_steps.cmake):
+# plan, then each per-tile step on every tile and the steps that run once,
+# each a process of its own; the curves of the last must be REFERENCE's, byte
+# for byte (the output of --tiles on the same input).
+function(step)
+  execute_process(COMMAND ${TOOL} --tile-dir ${FOLDER} --quiet ${ARGN}
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "${TOOL} ${ARGN}: exit status ${status}\n${out}${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${FOLDER})
+file(REMOVE ${OUTPUT})
+step(${INPUT} --tile-step plan --tile-points ${TILE_POINTS})
+if(NOT step_output MATCHES "^tiles ([0-9]+)\n$")
+  message(FATAL_ERROR "plan printed '${step_output}', expected 'tiles N'")
+endif()
+math(EXPR last "${CMAKE_MATCH_1} - 1")
+if(last LESS 1)
+  message(FATAL_ERROR "one tile only: the test shows nothing")
+endif()
+foreach(s sort scale resolve fit orient filter grow crest)
+  if(s MATCHES "^(resolve|orient|grow)$")
+    step(--tile-step ${s})
+  else()
+    foreach(t RANGE ${last})
+      step(--tile-step ${s} --tile ${t})
+    endforeach()
+  endif()
+endforeach()
+step(--tile-step chain -o ${OUTPUT})
+file(READ ${OUTPUT} curves)
+file(READ ${REFERENCE} reference)
+if(NOT curves STREQUAL reference)
+  message(FATAL_ERROR "the curves of the steps (${OUTPUT}) are not those of --tiles (${REFERENCE})")
+endif()
+if(curves STREQUAL "")
+  message(FATAL_ERROR "no curves: the test shows nothing")
+endif()
+file(REMOVE_RECURSE ${FOLDER})
+message(STATUS "${CMAKE_MATCH_1} tiles, the same curves")
