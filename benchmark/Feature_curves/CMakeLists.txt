@@ -66,3 +66,14 @@ if(FEATURE_CURVES_BUILD_BENCHMARKS)
   target_compile_options(benchmark_speed PRIVATE -g)
   target_compile_definitions(benchmark_speed PRIVATE FEATURE_CURVES_MODELS_DIR="${FEATURE_CURVES_MODELS_DIR}")
 endif()
+
+# The tiled, out-of-core run (scripts/run_tiles.sh): a
+# streaming sampler of a mesh into a binary PLY, and the comparison of the
+# tiled run with the whole cloud and with the fandisk truth.  Not tests, and
+# built only when asked for (the script asks).
+add_executable(sample_mesh_ply EXCLUDE_FROM_ALL tiles/sample_mesh_ply.cpp)
+target_include_directories(sample_mesh_ply PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sample_mesh_ply PRIVATE Feature_curves::Feature_curves)
+add_executable(tiles_benchmark EXCLUDE_FROM_ALL tiles/tiles_benchmark.cpp)
+target_include_directories(tiles_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tiles_benchmark PRIVATE Feature_curves::Feature_curves)

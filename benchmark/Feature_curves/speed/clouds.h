@@ -11,6 +11,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -33,49 +34,64 @@ inline std::vector<Point_3> read_vertices(const std::string& file)
 }
 
 /*!
-  Exactly `n` points drawn uniformly over the area of the triangle mesh in
-  `file`: a triangle is chosen with probability proportional to its area (one
-  uniform draw against the cumulative areas), then a uniform point in it
-  (two draws u, v: with r = sqrt(u), the barycentric coordinates
-  (1 - r, r (1 - v), r v)).  std::mt19937 with `seed`, three draws per point,
-  in that order.
+  Points drawn uniformly over the area of the triangle mesh in `file`: a
+  triangle is chosen with probability proportional to its area (one uniform
+  draw against the cumulative areas), then a uniform point in it (two draws
+  u, v: with r = sqrt(u), the barycentric coordinates (1 - r, r (1 - v), r v)),
+  three draws per point, in that order.
 */
-inline std::vector<Point_3> resample_mesh(const std::string& file, std::size_t n, unsigned seed)
+class Mesh_area_sampler
 {
-  typedef CGAL::Surface_mesh<Point_3> Mesh;
-  Mesh mesh;
-  if (!CGAL::IO::read_polygon_mesh(file, mesh) || mesh.is_empty() || !CGAL::is_triangle_mesh(mesh))
-    throw std::runtime_error("cannot read the triangle mesh " + file + " (run scripts/setup.sh)");
-  std::vector<std::array<Point_3, 3>> triangles;
-  std::vector<double> cumulative;
-  double total = 0;
-  for (auto f : mesh.faces()) {
-    const auto h = mesh.halfedge(f);
-    const std::array<Point_3, 3> t = {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                                      mesh.point(mesh.target(mesh.next(h)))};
-    const double area = std::sqrt(CGAL::cross_product(t[1] - t[0], t[2] - t[0]).squared_length()) / 2;
-    if (!(area > 0)) continue;
-    total += area;
-    triangles.push_back(t);
-    cumulative.push_back(total);
+public:
+  explicit Mesh_area_sampler(const std::string& file)
+  {
+    typedef CGAL::Surface_mesh<Point_3> Mesh;
+    Mesh mesh;
+    if (!CGAL::IO::read_polygon_mesh(file, mesh) || mesh.is_empty() || !CGAL::is_triangle_mesh(mesh))
+      throw std::runtime_error("cannot read the triangle mesh " + file + " (run scripts/setup.sh)");
+    for (auto f : mesh.faces()) {
+      const auto h = mesh.halfedge(f);
+      const std::array<Point_3, 3> t = {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                        mesh.point(mesh.target(mesh.next(h)))};
+      const double area = std::sqrt(CGAL::cross_product(t[1] - t[0], t[2] - t[0]).squared_length()) / 2;
+      if (!(area > 0)) continue;
+      m_total += area;
+      m_triangles.push_back(t);
+      m_cumulative.push_back(m_total);
+    }
   }
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  std::vector<Point_3> points;
-  points.reserve(n);
-  while (points.size() < n) {
-    const double pick = uniform(rng) * total;
+
+  template <class Random>
+  Point_3 operator()(Random& rng) const
+  {
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    const double pick = uniform(rng) * m_total;
     const double u = uniform(rng);
     const double v = uniform(rng);
     const std::size_t k = std::min<std::size_t>(
-      triangles.size() - 1,
-      std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin()));
-    const auto& t = triangles[k];
+      m_triangles.size() - 1,
+      std::size_t(std::upper_bound(m_cumulative.begin(), m_cumulative.end(), pick) - m_cumulative.begin()));
+    const auto& t = m_triangles[k];
     const double r = std::sqrt(u);
     const double a = 1 - r, b = r * (1 - v), c = r * v;
-    points.emplace_back(a * t[0].x() + b * t[1].x() + c * t[2].x(), a * t[0].y() + b * t[1].y() + c * t[2].y(),
-                        a * t[0].z() + b * t[1].z() + c * t[2].z());
+    return Point_3(a * t[0].x() + b * t[1].x() + c * t[2].x(), a * t[0].y() + b * t[1].y() + c * t[2].y(),
+                   a * t[0].z() + b * t[1].z() + c * t[2].z());
   }
+
+private:
+  std::vector<std::array<Point_3, 3>> m_triangles;
+  std::vector<double> m_cumulative;
+  double m_total = 0;
+};
+
+/// Exactly `n` points of Mesh_area_sampler, std::mt19937 with `seed`.
+inline std::vector<Point_3> resample_mesh(const std::string& file, std::size_t n, unsigned seed)
+{
+  const Mesh_area_sampler sample(file);
+  std::mt19937 rng(seed);
+  std::vector<Point_3> points;
+  points.reserve(n);
+  while (points.size() < n) points.push_back(sample(rng));
   return points;
 }
 
