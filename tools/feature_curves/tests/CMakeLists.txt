@@ -349,6 +349,40 @@ add_test(NAME feature_curves_cli_tile_steps
          WORKING_DIRECTORY ${data})
 set_tests_properties(feature_curves_cli_tile_steps PROPERTIES FIXTURES_REQUIRED feature_curves_cli_tiles TIMEOUT 120)
 
+# The distributed run (tools/feature_curves_dask/) on a local Dask cluster of
+# 2 worker processes: --tiles' curves byte for byte, also when the worker
+# running a tile's fit dies; a bad input fails with the tool's message and
+# leaves no output and no tile folder.  Debian's python3-distributed.
+find_program(FEATURE_CURVES_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(FEATURE_CURVES_DEBIAN_PYTHON)
+  execute_process(COMMAND ${FEATURE_CURVES_DEBIAN_PYTHON} -c "import distributed"
+                  RESULT_VARIABLE no_dask OUTPUT_QUIET ERROR_QUIET)
+endif()
+set(dask_driver ${PROJECT_SOURCE_DIR}/tools/feature_curves_dask/feature_curves_dask.py)
+if(FEATURE_CURVES_DEBIAN_PYTHON AND no_dask EQUAL 0)
+  foreach(case "local;" "local_worker_dies;fit:1")
+    list(GET case 0 name)
+    list(GET case 1 kill)
+    set(suffix _${name})
+    add_test(NAME feature_curves_dask${suffix}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${FEATURE_CURVES_DEBIAN_PYTHON} -DDRIVER=${dask_driver}
+                     -DTOOL=$<TARGET_FILE:feature_curves> -DINPUT=cube.xyz -DTILE_POINTS=600
+                     -DFOLDER=${out}/dask_tiles${suffix} -DOUTPUT=${out}/dask${suffix}.polylines.txt
+                     -DREFERENCE=${out}/tiled.polylines.txt -DKILL=${kill}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dask.cmake
+             WORKING_DIRECTORY ${data})
+    set_tests_properties(feature_curves_dask${suffix} PROPERTIES FIXTURES_REQUIRED feature_curves_cli_tiles
+                         TIMEOUT 120)
+  endforeach()
+  feature_curves_cli_test(dask_bad_input 2 "^feature_curves: error: 'malformed.xyz', line 4: value 2 'x' is not a number\n$"
+    ABSENT ${out}/dask_bad.polylines.txt ${out}/dask_bad_tiles
+    ARGS_AS_IS ${FEATURE_CURVES_DEBIAN_PYTHON} ${dask_driver} malformed.xyz -o ${out}/dask_bad.polylines.txt
+         --tile-dir ${out}/dask_bad_tiles --local-workers 2 --tool $<TARGET_FILE:feature_curves>)
+else()
+  message(STATUS "Feature_curves: Debian's python3-distributed not found (scripts/setup.sh installs it): "
+                 "the tests of the Dask driver skipped")
+endif()
+
 # Atomic outputs: a failed run leaves existing files as they were and no
 # temporary file; a successful one replaces them.
 feature_curves_cli_test(refused_keeps_files 3 "neighbor_radius_factor must be positive"
