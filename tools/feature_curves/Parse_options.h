@@ -235,8 +235,9 @@ inline bool parse_tile_option(Option_argument& a, Tile_options& t)
     a.no_value();
     t.keep = true;
   } else if (a.is({"--tile-step"})) {
-    static const char* steps[] = {"plan", "sort", "scale", "resolve", "fit", "orient", "filter", "grow", "crest", "chain"};
-    t.step = steps[a.choice({"plan", "sort", "scale", "resolve", "fit", "orient", "filter", "grow", "crest", "chain"})];
+    const std::initializer_list<const char*> steps = {"plan",   "sort",   "scale", "resolve", "fit",
+                                                      "orient", "filter", "grow",  "crest",   "chain"};
+    t.step = *(steps.begin() + a.choice(steps));
     t.enabled = true;
   } else if (a.is({"--tile"})) {
     t.tile = count(0, "a tile number");
