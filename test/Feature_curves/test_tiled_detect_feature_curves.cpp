@@ -1,7 +1,8 @@
 // Tests of tiled_detect_feature_curves() against the phases run on the whole
 // cloud with the same parameters: tile borders across a crease, along one
 // and through a corner of a cube, tiles by count, an empty tile, the
-// orientation of tiles without normals, and the refusals (no disk space, no
+// orientation of tiles without normals, a graded density (local scales),
+// and the refusals (no disk space, no
 // points, a bad file), which leave no tile file behind.
 #include <CGAL/Feature_curves/IO/Point_stream.h>
 #include <CGAL/Feature_curves/chain_feature_curves.h>
@@ -19,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <set>
 #include <string>
 #include <tuple>
@@ -190,6 +192,30 @@ TEST(TiledDetection, TilesByCountGiveTheWholeCloudsCurves)
   options.tile_points = 12000;
   const Comparison c = expect_tiled_equals_whole(sample_cube(60000, 1.0, 0.0, 7), options, "cube by count");
   EXPECT_GE(c.tiles, 5u);
+}
+
+// A cube whose density falls sixfold from x = 1 to x = -1, with a little
+// noise: each point at its own local scale, whose spacings are medians over
+// rows that reach into the neighbouring tiles.
+TEST(TiledDetection, GradedDensityGivesTheWholeCloudsLocalScalesAndCurves)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Point_3> points;
+  for (const Point_3& p : sample_cube(90000, 1.0, 0.002, 9))
+    if (u(rng) < 1.0 / 6 + (5.0 / 6) * (p.x() + 1) / 2) points.push_back(p);
+  // The local scales vary (else the test would not test them).
+  const FC::Detection_parameters q = FC::resolve_detection_parameters(points);
+  const auto curvatures = FC::compute_principal_curvatures(points, q);
+  double lo = HUGE_VAL, hi = 0;
+  for (const auto& c : curvatures) lo = std::min(lo, c.local_scale), hi = std::max(hi, c.local_scale);
+  EXPECT_LT(lo, 0.8);
+  EXPECT_GT(hi, 1.5);
+  FC::Tiling_options options;
+  options.tile_directory = temporary("graded");
+  options.cuts = {std::vector<double>{-0.3, 0.4}, std::vector<double>{0.2}, std::vector<double>{}};
+  const Comparison c = expect_tiled_equals_whole(points, options, "graded cube");
+  EXPECT_EQ(c.tiles, 6u);
 }
 
 TEST(TiledDetection, AnEmptyTileGivesTheWholeCloudsCurves)

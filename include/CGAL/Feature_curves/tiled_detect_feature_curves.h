@@ -6,8 +6,9 @@
 #include <CGAL/Feature_curves/Feature_curve_network.h>
 #include <CGAL/Feature_curves/IO/Point_stream.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/Tile_file_error.h>
 #include <CGAL/Feature_curves/Oriented_ellipsoid_neighborhood.h>
-#include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/Point_kd_tree.h>
 #include <CGAL/Feature_curves/internal/Resolve_parameters.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_curves.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_filter.h>
@@ -31,13 +32,8 @@
 namespace CGAL {
 namespace Feature_curves {
 
-/// \ingroup PkgFeatureCurvesRef
-/// An error of the files of a tiled run: not enough disk space for them, a
-/// file that cannot be written, or one that an earlier step should have written.
-typedef internal::tiles::Tile_file_error Tile_file_error;
-
 /*!
-  \ingroup PkgFeatureCurvesRef
+  \ingroup PkgFeatureCurvesTiles
   How a tiled run cuts the cloud and where it keeps its files.
 */
 struct Tiling_options
@@ -57,7 +53,7 @@ struct Tiling_options
   static constexpr std::uint64_t default_tile_points = 4000000;
 };
 
-/// \ingroup PkgFeatureCurvesRef
+/// \ingroup PkgFeatureCurvesTiles
 /// The disk space a tiled run of `points` points needs for its files, in
 /// bytes (`with_normals`: the input has normals).
 inline std::uint64_t tile_files_bytes(std::uint64_t points, bool with_normals)
@@ -136,8 +132,8 @@ inline double first_halo(const Survey& s, std::size_t k)
   std::vector<Point_3> sample;
   for (const Coordinates& c : s.sample) sample.emplace_back(c[0], c[1], c[2]);
   if (sample.size() <= k) return 0.01 * s.bounds.diagonal();
-  const Kd_tree tree(sample, CGAL::Sequential_tag());
-  std::vector<Kd_tree::Neighbor> best;
+  const Point_kd_tree tree(sample, CGAL::Sequential_tag());
+  std::vector<Point_kd_tree::Neighbor> best;
   std::vector<std::uint32_t> found;
   std::vector<double> radii;
   const std::size_t step = std::max<std::size_t>(1, sample.size() / 2000);
@@ -153,7 +149,7 @@ inline double first_halo(const Survey& s, std::size_t k)
 } // namespace internal
 
 /*!
-  \ingroup PkgFeatureCurvesAlgorithms
+  \ingroup PkgFeatureCurvesTiles
   The steps of a tiled detection, for a driver that runs the tile steps
   where it likes (one after the other, or on the workers of a cluster that
   share the tile folder) and the others on one machine, in this order:
@@ -281,7 +277,7 @@ public:
   void crest(std::size_t t) const { internal::tiles::crest_tile<ConcurrencyTag>(m_run, t); }
   /// Phase 4: the curves.
   template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
-  Feature_curve_network<internal::tiles::Kernel> chain() const
+  Feature_curve_network<CGAL::Exact_predicates_inexact_constructions_kernel> chain() const
   {
     auto curves = internal::tiles::chain_tiled<ConcurrencyTag>(m_run);
     Detection_statistics& s = curves.statistics;
@@ -356,7 +352,7 @@ private:
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag,
           class NP = CGAL::parameters::Default_named_parameters>
-Feature_curve_network<internal::tiles::Kernel>
+Feature_curve_network<CGAL::Exact_predicates_inexact_constructions_kernel>
 tiled_detect_feature_curves(const std::string& input, const Tiling_options& options,
                             const NP& np = CGAL::parameters::default_values())
 {
@@ -366,7 +362,7 @@ tiled_detect_feature_curves(const std::string& input, const Tiling_options& opti
   const std::function<bool(double)> callback = internal::callback_of(np);
   const auto policy = choose_parameter(get_parameter(np, internal_np::neighborhood_policy),
                                        Oriented_ellipsoid_neighborhood());
-  Feature_curve_network<internal::tiles::Kernel> interrupted;
+  Feature_curve_network<CGAL::Exact_predicates_inexact_constructions_kernel> interrupted;
   interrupted.statistics.interrupted = true;
   auto start = std::chrono::steady_clock::now();
   auto lap = [&](int phase) {
@@ -407,7 +403,7 @@ tiled_detect_feature_curves(const std::string& input, const Tiling_options& opti
     if (!advance()) return interrupted;
   }
   phase_seconds[2] += lap(2).second;
-  Feature_curve_network<internal::tiles::Kernel> curves = run.chain<ConcurrencyTag>();
+  Feature_curve_network<CGAL::Exact_predicates_inexact_constructions_kernel> curves = run.chain<ConcurrencyTag>();
   phase_seconds[3] += lap(3).second;
   for (int i = 0; i < 4; ++i) curves.statistics.phase_seconds[i] = phase_seconds[i];
   if (callback) callback(1.0);

@@ -31,34 +31,41 @@ namespace tiles {
 
 typedef Feature_curve_network<Kernel> Network;
 
-inline void save_polylines(const std::string& path, const Network& n)
+// The grown polylines with the omega of each vertex (`radii`).
+inline void save_polylines(const std::string& path, const Network& n, const std::vector<std::vector<double>>& radii)
 {
   std::vector<std::uint64_t> sizes;
   std::vector<std::int32_t> types;
-  std::vector<double> coordinates;
+  std::vector<double> coordinates, omegas;
   for (std::size_t c = 0; c < n.polylines.size(); ++c) {
     sizes.push_back(n.polylines[c].size());
     types.push_back(std::int32_t(n.types[c]));
     for (const Point_3& q : n.polylines[c]) coordinates.insert(coordinates.end(), {q.x(), q.y(), q.z()});
+    omegas.insert(omegas.end(), radii[c].begin(), radii[c].end());
   }
   Output_file out(path);
   out.write_vector(sizes);
   out.write_vector(types);
   out.write_vector(coordinates);
+  out.write_vector(omegas);
   out.commit();
 }
 
-inline Network load_polylines(const std::string& path)
+inline Network load_polylines(const std::string& path, std::vector<std::vector<double>>* radii = nullptr)
 {
   Input_file in(path);
   const std::vector<std::uint64_t> sizes = in.read_vector<std::uint64_t>();
   const std::vector<std::int32_t> types = in.read_vector<std::int32_t>();
   const std::vector<double> coordinates = in.read_vector<double>();
+  const std::vector<double> omegas = in.read_vector<double>();
   Network n;
   std::size_t at = 0;
+  if (radii) radii->clear();
   for (std::size_t c = 0; c < sizes.size(); ++c) {
     n.types.push_back(Feature_type(types[c]));
     n.polylines.emplace_back();
+    if (radii)
+      radii->emplace_back(omegas.begin() + std::ptrdiff_t(at / 3), omegas.begin() + std::ptrdiff_t(at / 3 + sizes[c]));
     for (std::uint64_t i = 0; i < sizes[c]; ++i, at += 3)
       n.polylines.back().emplace_back(coordinates[at], coordinates[at + 1], coordinates[at + 2]);
   }
@@ -95,8 +102,9 @@ Grown_counts grow_tiled(const Tile_run_files& run)
     curvatures.push_back(r.curvatures());
     labels.push_back(Feature_type(r.type));
   }
-  const Network grown = grow_polylines<ConcurrencyTag>(points, curvatures, labels, p.neighbor_radius);
-  save_polylines(run.file("grown.bin"), grown);
+  std::vector<std::vector<double>> radii;
+  const Network grown = grow_polylines<ConcurrencyTag>(points, curvatures, labels, p.neighbor_radius, radii);
+  save_polylines(run.file("grown.bin"), grown, radii);
   counts.feature_points = features.size();
   counts.polylines = grown.polylines.size();
   return counts;
@@ -151,8 +159,10 @@ inline Region near_vertices(const Region& region, Record_layout layout, const Ne
 template <class ConcurrencyTag>
 void crest_tile(const Tile_run_files& run, std::size_t t)
 {
-  const Detection_parameters p = load_parameters(run.file("parameters.txt"));
-  const Network grown = load_polylines(run.file("grown.bin"));
+  std::vector<std::vector<double>> radii;
+  const Network grown = load_polylines(run.file("grown.bin"), &radii);
+  // The locator's grid has cells of the largest omega of all vertices, as on the whole cloud.
+  const double radius = largest_radius(radii);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> mine;
   for (std::size_t c = 0; c < grown.polylines.size(); ++c)
     for (std::size_t i = 0; i < grown.polylines[c].size(); ++i) {
@@ -161,8 +171,7 @@ void crest_tile(const Tile_run_files& run, std::size_t t)
       if (std::size_t(run.plan.tile_of(xyz)) == t) mine.emplace_back(std::uint32_t(c), std::uint32_t(i));
     }
   std::vector<Placed_vertex> placed_vertices;
-  if (!mine.empty()) {
-    const double radius = p.neighbor_radius;
+  if (!mine.empty() && radius > 0) {
     const Box loaded = run.plan.tiles[t].expanded(radius * (1 + 1e-6));
     const Region region = near_vertices(
       read_region(run.folder, run.plan, run.layout, t, loaded, "fit", "normals", sizeof(Normal_record)), run.layout,
@@ -183,7 +192,7 @@ void crest_tile(const Tile_run_files& run, std::size_t t)
     const Grid_frame frame = Grid_frame::of_box(run.plan.bounds.lo.data(), run.plan.bounds.hi.data(), radius);
     const Crease_locator<Kernel> locator(tp.points, curvatures, radius, frame, ConcurrencyTag());
     std::vector<std::vector<Point_3>> placed = grown.polylines;
-    place_on_crests<ConcurrencyTag>(locator, grown.polylines, grown.types, mine, placed);
+    place_on_crests<ConcurrencyTag>(locator, grown.polylines, grown.types, radii, mine, placed);
     for (const auto& [c, i] : mine) {
       const Point_3& q = placed[c][i];
       placed_vertices.push_back(Placed_vertex{c, i, {q.x(), q.y(), q.z()}});

@@ -9,7 +9,7 @@
 #ifndef CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_FILES_H
 #define CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_FILES_H
 
-#include <CGAL/Feature_curves/Invalid_input_error.h>
+#include <CGAL/Feature_curves/Tile_file_error.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_plan.h>
 
 #include <unistd.h>
@@ -30,12 +30,7 @@ namespace Feature_curves {
 namespace internal {
 namespace tiles {
 
-// An error of the files of a tiled run (disk full, a file missing).
-class Tile_file_error : public Invalid_input_error
-{
-public:
-  explicit Tile_file_error(const std::string& message) : Invalid_input_error(message) {}
-};
+using CGAL::Feature_curves::Tile_file_error;
 
 inline std::string tile_file(const std::string& folder, const std::string& name, std::size_t tile,
                              const char* extension)

@@ -31,26 +31,23 @@ struct Typed_point
 };
 
 // The candidates of tile `t` (or of every tile meeting `box`, those inside
-// it), flipped as the orientation step decided and labelled as
+// it), flipped as the orientation step decided, at their local scale in a
+// cloud of median local spacing `typical`, and labelled as
 // select_feature_candidates() labels them.
 inline std::vector<Curvature_record> flipped_candidates(const Tile_run_files& run, const Detection_parameters& p,
-                                                        std::size_t t, const Box* box = nullptr)
+                                                        double typical, std::size_t t, const Box* box = nullptr)
 {
   std::vector<Curvature_record> result;
   const std::vector<int> tiles = box ? run.plan.tiles_meeting(*box) : std::vector<int>{int(t)};
   for (int u : tiles) {
     const Fit_part part = load_fit_part(run, std::size_t(u), true);
     const std::vector<std::uint8_t> flips = load_flips(run, std::size_t(u));
-    for (Curvature_record r : part.candidates) {
+    for (const Curvature_record& r : part.candidates) {
       if (box && std::size_t(u) != t && !box->contains(r.p)) continue;
-      Principal_curvatures<Kernel> c = r.curvatures();
-      if (flips.at(r.piece)) flip_orientation(c);
-      const double k = c.feature_curvature();
-      const Feature_type type = k > p.ridge_threshold   ? Feature_type::RIDGE
-                                : k < p.valley_threshold ? Feature_type::VALLEY
-                                                         : Feature_type::NONE;
+      Principal_curvatures<Kernel> c;
+      const Feature_type type = label_candidate(r, flips.at(r.piece) != 0, p, typical, c);
       if (type == Feature_type::NONE) continue;
-      result.push_back(Curvature_record::of(r.point(), c, std::uint32_t(u), std::int32_t(type)));
+      result.push_back(Curvature_record::of(r.point(), c, r.local_spacing, std::uint32_t(u), std::int32_t(type)));
     }
   }
   return result;
@@ -61,9 +58,11 @@ void filter_tile(const Tile_run_files& run, std::size_t t, const Policy& policy)
 {
   const Detection_parameters p = load_parameters(run.file("parameters.txt"));
   const Orientation_result orientation = Orientation_result::load(run);
-  const Box box = run.plan.tiles[t].expanded(p.correlation_radius * (1 + 1e-6));
+  // The balls of the test are delta at the candidate's local scale wide.
+  const double reach = p.correlation_radius * std::max(orientation.largest_scale[0], orientation.largest_scale[1]);
+  const Box box = run.plan.tiles[t].expanded(reach * (1 + 1e-6));
   // `piece` now holds each candidate's tile.
-  std::vector<Curvature_record> loaded = flipped_candidates(run, p, t, &box);
+  std::vector<Curvature_record> loaded = flipped_candidates(run, p, orientation.typical_spacing, t, &box);
   const Global_order order(run.plan.bounds);
   order.sort<ConcurrencyTag>(loaded, [](const Curvature_record& r) { return r.p; },
                              [](const Curvature_record&, const Curvature_record&) { return false; });
@@ -83,7 +82,8 @@ void filter_tile(const Tile_run_files& run, std::size_t t, const Policy& policy)
     }
     if (own.empty()) continue;
     const Box& all = orientation.boxes[type == Feature_type::RIDGE ? 0 : 1];
-    const Grid_frame frame = Grid_frame::of_box(all.lo.data(), all.hi.data(), p.correlation_radius);
+    const double cell = p.correlation_radius * orientation.largest_scale[type == Feature_type::RIDGE ? 0 : 1];
+    const Grid_frame frame = Grid_frame::of_box(all.lo.data(), all.hi.data(), cell);
     const Candidate_set<Kernel> set(points, curvatures, members, p.correlation_radius, p.ellipsoid_ratio,
                                     p.correlation_threshold, p.neighbor_radius, frame);
     CGAL::for_each<ConcurrencyTag>(own, [&](std::uint32_t i) {

@@ -13,6 +13,7 @@
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/Principal_curvatures.h>
 #include <CGAL/Feature_curves/internal/Curvature_estimation.h>
+#include <CGAL/Feature_curves/internal/Local_scale.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_records.h>
@@ -32,10 +33,45 @@ namespace tiles {
 // 6th neighbour that the scale step measured there, grown for k neighbours
 // (on a surface, as the square root of k, with a margin of a half), plus two
 // spacings, so that a band of the neighbours' points has exact fits here too
-// (the votes).  Where it falls short, fit_tile() grows it.
+// (the votes).  The local spacing reads three rings of rows (Local_scale.h:
+// the rows of the rows' points, and the 6 nearest of theirs), so with the
+// local scale the halo covers two rows and a 6th neighbour.  Where it falls
+// short, fit_tile() grows it.
 inline double fit_halo(const Scale_part& scale, const Detection_parameters& p, std::size_t graph_k)
 {
-  return 1.5 * scale.largest_radius * std::sqrt(double(graph_k) / 7.0) + 2 * p.average_spacing;
+  const double r6 = scale.largest_radius;
+  double reach = r6 * std::sqrt(double(graph_k) / 7.0);
+  if (p.local_scale) reach = std::max(reach, 2 * r6 * std::sqrt(double(p.scale_neighbors) / 7.0) + r6);
+  return 1.5 * reach + 2 * p.average_spacing;
+}
+
+// Whether the local spacing of every own point of tile `tile` is the one
+// of the whole cloud: the rows of `row_length` of the point and of every
+// point of its row, and the 6 nearest of every point of those rows, lie
+// inside the loaded points (closer than their clearance).
+template <class Graph>
+bool local_spacings_exact(const Tile_points& tp, const Graph& graph, std::size_t row_length, std::size_t tile)
+{
+  const std::size_t n = tp.size();
+  const std::size_t s = std::min(row_length, graph.k()), last = std::min<std::size_t>(6, graph.k() - 1);
+  auto inside = [&](std::size_t i, std::size_t j) {
+    return distance(tp.points[i], tp.points[graph.neighbors(i)[j]]) < tp.clearance[i];
+  };
+  // rows_inside[i]: point i's row is inside, and the 6 nearest of each of its points.
+  std::vector<char> six_inside(n), rows_inside(n);
+  for (std::size_t i = 0; i < n; ++i) six_inside[i] = inside(i, last);
+  for (std::size_t i = 0; i < n; ++i) {
+    bool ok = inside(i, s - 1);
+    for (std::size_t j = 0; j < s && ok; ++j) ok = six_inside[graph.neighbors(i)[j]] != 0;
+    rows_inside[i] = ok;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!tp.is_own(i, tile)) continue;
+    if (!rows_inside[i]) return false;
+    for (std::size_t j = 0; j < s; ++j)
+      if (!rows_inside[graph.neighbors(i)[j]]) return false;
+  }
+  return true;
 }
 
 // The connected pieces of the graph that the orientation's spanning tree
@@ -87,6 +123,7 @@ void fit_tile(const Tile_run_files& run, std::size_t t)
   std::vector<Curvature_record> candidates;
   std::vector<Vote_record> votes;
   std::vector<Piece_record> pieces;
+  std::vector<double> own_spacings;
   for (;;) {
     const Tile_points tp = read_tile_points<ConcurrencyTag>(run.folder, run.plan, run.layout, t, halo);
     if (tp.own == 0) break;
@@ -96,15 +133,23 @@ void fit_tile(const Tile_run_files& run, std::size_t t)
     const bool everything = holds_everything(run.plan.tiles[t].expanded(halo), run.plan.bounds);
     const std::size_t k = p.number_of_neighbors;
     const Neighbourhood_check check = check_neighbourhoods(tp, graph, everything ? std::min(k, graph.k()) : k, t);
-    if (!check.exact && !everything) {
+    const bool spacings_exact = !p.local_scale || everything || local_spacings_exact(tp, graph, p.scale_neighbors, t);
+    if ((!check.exact || !spacings_exact) && !everything) {
       halo = grown_halo(halo, check.largest, run.plan.bounds);
       continue;
     }
     const std::vector<Vector_3>* reference = tp.normals.empty() ? nullptr : &tp.normals;
-    const Same_side_rows<Kernel> same_side(reference);
+    const Same_side_rows<Kernel> same_side(tp.points, reference);
     std::vector<Principal_curvatures<Kernel>> curvatures(tp.size());
-    fit_oriented_jets<ConcurrencyTag>(tp.points, graph, Fit_settings::from(p), reference, same_side, silent,
-                                      curvatures);
+    const Estimation_models<> models;
+    fit_jets<ConcurrencyTag>(tp.points, graph, k, Fit_settings::from(p), same_side, silent, curvatures, models);
+    orient_curvatures<ConcurrencyTag>(tp.points, graph, reference, curvatures);
+    // The local spacings now, their median and the local scales once every
+    // tile has its own (the orientation step).
+    std::vector<double> spacing(tp.size(), 0.0);
+    if (p.local_scale) spacing = local_spacings<ConcurrencyTag>(tp.points, graph, p.scale_neighbors);
+    for (std::size_t i = 0; i < tp.size(); ++i)
+      if (tp.is_own(i, t)) own_spacings.push_back(spacing[i]);
     std::size_t count = 0;
     const std::vector<std::uint32_t> piece = orientation_pieces(graph, curvatures, count);
 
@@ -124,11 +169,13 @@ void fit_tile(const Tile_run_files& run, std::size_t t)
       for (int a = 0; a < 3; ++a) normals[r].n[a] = curvatures[i].normal[a];
       normals[r].piece = piece[i];
     }
-    // Own points that are candidates with either orientation.
-    const double least = std::min(p.ridge_threshold, -p.valley_threshold);
+    // Own points that are candidates with either orientation and any local
+    // scale (the thresholds are divided by it, at most Local_scale_rules::largest).
+    double least = std::min(p.ridge_threshold, -p.valley_threshold);
+    if (p.local_scale) least /= Local_scale_rules::largest;
     for (std::size_t i = 0; i < tp.size(); ++i)
       if (tp.is_own(i, t) && curvatures[i].valid && std::abs(CGAL::to_double(curvatures[i].feature_curvature())) > least)
-        candidates.push_back(Curvature_record::of(tp.points[i], curvatures[i], piece[i], -1));
+        candidates.push_back(Curvature_record::of(tp.points[i], curvatures[i], spacing[i], piece[i], -1));
     // Votes: the other tiles' points whose fits were exact here.
     for (std::size_t i = 0; i < tp.size(); ++i) {
       if (tp.is_own(i, t) || !curvatures[i].valid || graph.k() < k) continue;
@@ -143,6 +190,7 @@ void fit_tile(const Tile_run_files& run, std::size_t t)
     break;
   }
   write_file(run.file("fit", t, "normals"), normals);
+  write_file(run.file("fit", t, "spacings"), own_spacings);
   Output_file out(run.file("fit", t, "bin"));
   out.write_vector(pieces);
   out.write_vector(votes);

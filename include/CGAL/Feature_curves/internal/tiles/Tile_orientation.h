@@ -14,6 +14,7 @@
 #define CGAL_FEATURE_CURVES_INTERNAL_TILES_TILE_ORIENTATION_H
 
 #include <CGAL/Feature_curves/internal/Curvature_estimation.h>
+#include <CGAL/Feature_curves/internal/Local_scale.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_fit.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_records.h>
 
@@ -36,9 +37,40 @@ struct Orientation_summary
   std::uint64_t pieces = 0, flipped = 0, votes = 0, votes_against = 0;
 };
 
+// The median local spacing of the cloud, over the own points of every tile
+// (0 without the local scale).
+inline double typical_spacing(const Tile_run_files& run, const Detection_parameters& p)
+{
+  if (!p.local_scale) return 0;
+  std::vector<double> all;
+  std::uint64_t points = 0;
+  for (std::uint64_t c : run.plan.counts) points += c;
+  all.reserve(std::size_t(points));
+  for (std::size_t t = 0; t < run.plan.size(); ++t) {
+    const std::vector<double> own = read_file<double>(run.file("fit", t, "spacings"));
+    all.insert(all.end(), own.begin(), own.end());
+  }
+  return all.empty() ? 0 : median_of(all);
+}
+
+// The curvatures of candidate `r` flipped by `flip` and at its local scale
+// in a cloud of median local spacing `typical`, and its type as
+// select_feature_candidates() labels it at the local scale (NONE if neither).
+inline Feature_type label_candidate(const Curvature_record& r, bool flip, const Detection_parameters& p,
+                                    double typical, Principal_curvatures<Kernel>& c)
+{
+  c = r.curvatures();
+  if (flip) flip_orientation(c);
+  c.local_scale = scale_of_spacing(r.local_spacing, typical);
+  const double k = c.feature_curvature() * c.local_scale;
+  return k > p.ridge_threshold ? Feature_type::RIDGE : k < p.valley_threshold ? Feature_type::VALLEY : Feature_type::NONE;
+}
+
 // The flips of every tile's pieces, written as orient_t.flips; the boxes of
-// the candidates of each type once flipped (the frames of phase 2's grids)
-// as candidate_boxes.bin.
+// the candidates of each type once flipped (the frames of phase 2's grids),
+// the largest local scale of each type (their cells are delta times it,
+// as Candidate_set makes them) and the median local spacing as
+// candidate_boxes.bin.
 inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detection_parameters& p)
 {
   const std::size_t tiles = run.plan.size();
@@ -151,19 +183,21 @@ inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detecti
     write_file(run.file("orient", t, "flips"), flips);
   }
 
-  // The boxes of the candidates of each type, once flipped.
+  // The boxes and largest scales of the candidates of each type, once flipped.
+  const double typical = typical_spacing(run, p);
   Box boxes[2];
   std::uint64_t counts[2] = {0, 0};
+  double largest_scale[2] = {1, 1};
   for (std::size_t t = 0; t < tiles; ++t) {
     const Fit_part part = load_fit_part(run, t, true);
     for (const Curvature_record& r : part.candidates) {
-      Principal_curvatures<Kernel> c = r.curvatures();
-      if (flip[first[t] + r.piece]) flip_orientation(c);
-      const double k = c.feature_curvature();
-      const int type = k > p.ridge_threshold ? 0 : k < p.valley_threshold ? 1 : -1;
-      if (type < 0) continue;
+      Principal_curvatures<Kernel> c;
+      const Feature_type label = label_candidate(r, flip[first[t] + r.piece] != 0, p, typical, c);
+      if (label == Feature_type::NONE) continue;
+      const int type = label == Feature_type::RIDGE ? 0 : 1;
       boxes[type].add(r.p);
       ++counts[type];
+      largest_scale[type] = std::max(largest_scale[type], c.local_scale);
     }
   }
   std::vector<double> saved;
@@ -171,7 +205,9 @@ inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detecti
     saved.insert(saved.end(), boxes[type].lo.begin(), boxes[type].lo.end());
     saved.insert(saved.end(), boxes[type].hi.begin(), boxes[type].hi.end());
     saved.push_back(double(counts[type]));
+    saved.push_back(largest_scale[type]);
   }
+  saved.push_back(typical);
   const std::vector<double> stats = {double(summary.pieces), double(summary.flipped), double(summary.votes),
                                      double(summary.votes_against)};
   saved.insert(saved.end(), stats.begin(), stats.end());
@@ -179,24 +215,29 @@ inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detecti
   return summary;
 }
 
-// The candidate boxes, counts and the summary that orient_tiles() saved.
+// The candidate boxes, counts, largest local scales, the median local
+// spacing and the summary that orient_tiles() saved.
 struct Orientation_result
 {
   Box boxes[2];
   std::uint64_t counts[2] = {0, 0};
+  double largest_scale[2] = {1, 1};
+  double typical_spacing = 0;
   Orientation_summary summary;
 
   static Orientation_result load(const Tile_run_files& run)
   {
     const std::vector<double> v = read_file<double>(run.file("candidate_boxes.bin"));
-    if (v.size() != 18) throw Tile_file_error("'" + run.file("candidate_boxes.bin") + "' is truncated");
+    if (v.size() != 21) throw Tile_file_error("'" + run.file("candidate_boxes.bin") + "' is truncated");
     Orientation_result r;
     for (int type = 0; type < 2; ++type) {
-      for (int a = 0; a < 3; ++a) r.boxes[type].lo[std::size_t(a)] = v[std::size_t(7 * type + a)];
-      for (int a = 0; a < 3; ++a) r.boxes[type].hi[std::size_t(a)] = v[std::size_t(7 * type + 3 + a)];
-      r.counts[type] = std::uint64_t(v[std::size_t(7 * type + 6)]);
+      for (int a = 0; a < 3; ++a) r.boxes[type].lo[std::size_t(a)] = v[std::size_t(8 * type + a)];
+      for (int a = 0; a < 3; ++a) r.boxes[type].hi[std::size_t(a)] = v[std::size_t(8 * type + 3 + a)];
+      r.counts[type] = std::uint64_t(v[std::size_t(8 * type + 6)]);
+      r.largest_scale[type] = v[std::size_t(8 * type + 7)];
     }
-    r.summary = {std::uint64_t(v[14]), std::uint64_t(v[15]), std::uint64_t(v[16]), std::uint64_t(v[17])};
+    r.typical_spacing = v[16];
+    r.summary = {std::uint64_t(v[17]), std::uint64_t(v[18]), std::uint64_t(v[19]), std::uint64_t(v[20])};
     return r;
   }
 };

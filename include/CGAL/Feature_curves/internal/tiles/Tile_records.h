@@ -31,19 +31,24 @@ struct Normal_record
   std::uint32_t unused = 0;
 };
 
-// A point with its curvatures, of type `type` (-1 while unknown).
+// A point with its curvatures and its local spacing (Local_scale.h), of
+// type `type` (-1 while unknown); its local scale is known once the
+// orientation step has the median local spacing of the cloud (1 before).
 struct Curvature_record
 {
   double p[3];
   double k_max, k_min;
   double d_max[3], d_min[3], normal[3];
+  double local_spacing, local_scale;
   std::uint32_t piece;
   std::int32_t type;
 
-  static Curvature_record of(const Point_3& q, const Principal_curvatures<Kernel>& c, std::uint32_t piece,
-                             std::int32_t type)
+  static Curvature_record of(const Point_3& q, const Principal_curvatures<Kernel>& c, double local_spacing,
+                             std::uint32_t piece, std::int32_t type)
   {
     Curvature_record r;
+    r.local_spacing = local_spacing;
+    r.local_scale = c.local_scale;
     for (int a = 0; a < 3; ++a) {
       r.p[a] = q[a];
       r.d_max[a] = c.d_max[a];
@@ -65,6 +70,7 @@ struct Curvature_record
     c.d_max = Vector_3(d_max[0], d_max[1], d_max[2]);
     c.d_min = Vector_3(d_min[0], d_min[1], d_min[2]);
     c.normal = Vector_3(normal[0], normal[1], normal[2]);
+    c.local_scale = local_scale;
     c.valid = true;
     return c;
   }
@@ -108,7 +114,7 @@ inline void save_parameters(const std::string& path, const Detection_parameters&
     << p.correlation_radius << "\nellipsoid_ratio " << p.ellipsoid_ratio << "\ncorrelation_threshold "
     << p.correlation_threshold << "\nmaximum_gap_length " << p.maximum_gap_length << "\ngap_cone_angle "
     << p.gap_cone_angle << "\njoin_t_junctions " << p.join_t_junctions << "\nminimum_curve_length "
-    << p.minimum_curve_length << "\n";
+    << p.minimum_curve_length << "\nlocal_scale " << p.local_scale << "\n";
   const std::string str = s.str();
   write_file(path, std::vector<char>(str.begin(), str.end()));
 }
@@ -143,6 +149,7 @@ inline Detection_parameters load_parameters(const std::string& path)
     else if (name == "gap_cone_angle") p.gap_cone_angle = v;
     else if (name == "join_t_junctions") p.join_t_junctions = v != 0;
     else if (name == "minimum_curve_length") p.minimum_curve_length = v;
+    else if (name == "local_scale") p.local_scale = v != 0;
   }
   return p;
 }

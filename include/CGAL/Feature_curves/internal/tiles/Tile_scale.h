@@ -12,7 +12,7 @@
 #include <CGAL/Feature_curves/Detection_parameters.h>
 #include <CGAL/Feature_curves/internal/Curvature_estimation.h>
 #include <CGAL/Feature_curves/internal/Exact_sum.h>
-#include <CGAL/Feature_curves/internal/Kd_tree.h>
+#include <CGAL/Feature_curves/internal/Point_kd_tree.h>
 #include <CGAL/Feature_curves/internal/Neighbor_graph.h>
 #include <CGAL/Feature_curves/internal/Parallel_blocks.h>
 #include <CGAL/Feature_curves/internal/Progress.h>
@@ -162,14 +162,14 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
       halo = grown_halo(halo, HUGE_VAL, run.plan.bounds);
       continue;
     }
-    const Kd_tree tree(tp.points, ConcurrencyTag());
+    const Point_kd_tree tree(tp.points, ConcurrencyTag());
     std::vector<std::uint32_t> own;
     for (std::uint32_t i = 0; i < tp.size(); ++i)
       if (tp.is_own(i, t)) own.push_back(i);
     std::vector<double> terms(own.size(), 0), radius(own.size(), 0);
     const std::size_t count = spacing_k - 1;
     auto row_of = [&](std::uint32_t i, std::size_t k, std::vector<std::uint32_t>& row) {
-      thread_local std::vector<Kd_tree::Neighbor> best;
+      thread_local std::vector<Point_kd_tree::Neighbor> best;
       thread_local std::vector<std::uint32_t> found;
       const Point_3& q = tp.points[i];
       tree.nearest({q.x(), q.y(), q.z()}, k, best, found);
@@ -211,7 +211,7 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
     Exact_sum spacing;
     for (double term : terms) spacing.add(term);
     part.spacing_partials = spacing.partials();
-    const Same_side_rows<Kernel> same_side(tp.normals.empty() ? nullptr : &tp.normals);
+    const Same_side_rows<Kernel> same_side(tp.points, tp.normals.empty() ? nullptr : &tp.normals);
     const Fit_settings quadric;
     for (std::size_t s = 0; s < sample_rows.size(); ++s) {
       std::vector<std::uint32_t> scratch;
