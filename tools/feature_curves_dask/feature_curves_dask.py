@@ -99,7 +99,9 @@ def main(argv):
     created = not os.path.exists(a.tile_dir)
     try:
         if a.local_workers:
-            with LocalCluster(n_workers=a.local_workers, threads_per_worker=1, processes=True) as cluster, \
+            # No dashboard: its fixed port would be contended by two local runs at once.
+            with LocalCluster(n_workers=a.local_workers, threads_per_worker=1, processes=True,
+                              dashboard_address=None) as cluster, \
                  Client(cluster) as client:
                 tiles = run(a, client)
         else:

@@ -371,13 +371,15 @@ if(FEATURE_CURVES_DEBIAN_PYTHON AND no_dask EQUAL 0)
                      -DREFERENCE=${out}/tiled.polylines.txt -DKILL=${kill}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dask.cmake
              WORKING_DIRECTORY ${data})
+    # One local cluster at a time: each starts 2 worker processes on a 2-CPU machine.
     set_tests_properties(feature_curves_dask${suffix} PROPERTIES FIXTURES_REQUIRED feature_curves_cli_tiles
-                         TIMEOUT 120)
+                         TIMEOUT 120 RESOURCE_LOCK dask_local_cluster)
   endforeach()
   feature_curves_cli_test(dask_bad_input 2 "^feature_curves: error: 'malformed.xyz', line 4: value 2 'x' is not a number\n$"
     ABSENT ${out}/dask_bad.polylines.txt ${out}/dask_bad_tiles
     ARGS_AS_IS ${FEATURE_CURVES_DEBIAN_PYTHON} ${dask_driver} malformed.xyz -o ${out}/dask_bad.polylines.txt
          --tile-dir ${out}/dask_bad_tiles --local-workers 2 --tool $<TARGET_FILE:feature_curves>)
+  set_tests_properties(feature_curves_cli_dask_bad_input PROPERTIES RESOURCE_LOCK dask_local_cluster)
 else()
   message(STATUS "Feature_curves: Debian's python3-distributed not found (scripts/setup.sh installs it): "
                  "the tests of the Dask driver skipped")
