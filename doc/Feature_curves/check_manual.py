@@ -430,9 +430,10 @@ def main():
     for name in os.listdir(xml_dir):
         if re.match(r"^(struct|class)CGAL_1_1Feature__curves_1_1", name):
             compound = ET.parse(os.path.join(xml_dir, name)).getroot().find("compounddef")
-            short = compound.findtext("compoundname").split("::")[-1]
-            if "CGAL::Feature_curves::" + short not in package:
-                fail("PackageDescription.txt", f"the classified reference pages do not name {short}")
+            qualified = compound.findtext("compoundname")  # with its namespace, IO:: included
+            nested = qualified.rsplit("::", 1)[0] not in ("CGAL::Feature_curves", "CGAL::Feature_curves::IO")
+            if not nested and qualified not in package:
+                fail("PackageDescription.txt", f"the classified reference pages do not name {qualified}")
 
     for header in headers:
         check_doxygen_declarations(header)

@@ -314,6 +314,77 @@ feature_curves_cli_test(polylines_named_ply 1 "option -o: '[^']*b.ply' ends in .
   ABSENT ${out}/b.ply ARGS cube.xyz -o ${out}/b.ply)
 feature_curves_cli_test(no_output 1 "missing -o OUTPUT.polylines.txt, or another output" ARGS cube.xyz --binary)
 
+# The tiled run (--tiles): the report and a bar of one line per tenth over the
+# tiles, the curves of the run in memory (test_feature_curves_tool compares
+# them), the tile files removed or kept; its refusals leave no output and no
+# tile file.  On the cube of 2400 points, tiles of 600 points.
+feature_curves_cli_test(tiles 0
+  "input +cube.xyz: 2400 points.*${cube_curves}, 8 junctions
+wrote +[^
+]*tiled.polylines.txt
+${tenth_lines}feature_curves \\[#+\\] 100%"
+  EXISTING ${out}/tiled.polylines.txt ABSENT ${out}/cli_tiles
+  ARGS cube.xyz -o ${out}/tiled.polylines.txt --tiles auto --tile-points 600 --tile-dir ${out}/cli_tiles
+       --progress always)
+feature_curves_cli_test(tiles_kept 0 "${cube_curves}"
+  EXISTING ${out}/kept_tiles/plan.txt ${out}/kept_tiles/parameters.txt
+  ARGS cube.pwn -o ${out}/tiled_kept.polylines.txt --tile-points 600 --tile-dir ${out}/kept_tiles --keep-tiles)
+feature_curves_cli_test(tiles_with_points 1 "--points and --render need the points in memory"
+  ARGS cube.xyz -o ${out}/x.polylines.txt --tiles auto --points ${out}/x.ply)
+feature_curves_cli_test(tiles_of_off 2 "'cube.off': a streamed input must be .xyz, .pwn or .ply"
+  ABSENT ${out}/tiled_off.polylines.txt ${out}/off_tiles
+  ARGS cube.off -o ${out}/tiled_off.polylines.txt --tiles auto --tile-dir ${out}/off_tiles)
+feature_curves_cli_test(tiles_bad_line 2 "'malformed.xyz', line 4: value 2 'x' is not a number"
+  ABSENT ${out}/tiled_bad.polylines.txt ${out}/bad_tiles
+  ARGS malformed.xyz -o ${out}/tiled_bad.polylines.txt --tiles auto --tile-dir ${out}/bad_tiles)
+feature_curves_cli_test(tiles_no_disk 4 "the tile files of 100000000000000 points need [0-9.e+]+ GB in '[^']*huge_tiles', which has [0-9.e+]+ GB free"
+  ABSENT ${out}/huge.polylines.txt ${out}/huge_tiles
+  ARGS huge_cloud.ply -o ${out}/huge.polylines.txt --tiles auto --tile-dir ${out}/huge_tiles)
+# Step by step, each step a process (as a distributed driver runs them): the
+# same curves as --tiles, byte for byte.
+add_test(NAME feature_curves_cli_tile_steps
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:feature_curves> -DINPUT=cube.xyz -DTILE_POINTS=600
+                 -DFOLDER=${out}/step_tiles -DOUTPUT=${out}/steps.polylines.txt
+                 -DREFERENCE=${out}/tiled.polylines.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tile_steps.cmake
+         WORKING_DIRECTORY ${data})
+set_tests_properties(feature_curves_cli_tile_steps PROPERTIES FIXTURES_REQUIRED feature_curves_cli_tiles TIMEOUT 120)
+
+# The distributed run (tools/feature_curves_dask/) on a local Dask cluster of
+# 2 worker processes: --tiles' curves byte for byte, also when the worker
+# running a tile's fit dies; a bad input fails with the tool's message and
+# leaves no output and no tile folder.  Debian's python3-distributed.
+find_program(FEATURE_CURVES_DEBIAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(FEATURE_CURVES_DEBIAN_PYTHON)
+  execute_process(COMMAND ${FEATURE_CURVES_DEBIAN_PYTHON} -c "import distributed"
+                  RESULT_VARIABLE no_dask OUTPUT_QUIET ERROR_QUIET)
+endif()
+set(dask_driver ${PROJECT_SOURCE_DIR}/tools/feature_curves_dask/feature_curves_dask.py)
+if(FEATURE_CURVES_DEBIAN_PYTHON AND no_dask EQUAL 0)
+  foreach(case "local;" "local_worker_dies;fit:1")
+    list(GET case 0 name)
+    list(GET case 1 kill)
+    set(suffix _${name})
+    add_test(NAME feature_curves_dask${suffix}
+             COMMAND ${CMAKE_COMMAND} -DPYTHON=${FEATURE_CURVES_DEBIAN_PYTHON} -DDRIVER=${dask_driver}
+                     -DTOOL=$<TARGET_FILE:feature_curves> -DINPUT=cube.xyz -DTILE_POINTS=600
+                     -DFOLDER=${out}/dask_tiles${suffix} -DOUTPUT=${out}/dask${suffix}.polylines.txt
+                     -DREFERENCE=${out}/tiled.polylines.txt -DKILL=${kill}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_dask.cmake
+             WORKING_DIRECTORY ${data})
+    # One local cluster at a time: each starts 2 worker processes on a 2-CPU machine.
+    set_tests_properties(feature_curves_dask${suffix} PROPERTIES FIXTURES_REQUIRED feature_curves_cli_tiles
+                         TIMEOUT 120 RESOURCE_LOCK dask_local_cluster)
+  endforeach()
+  feature_curves_cli_test(dask_bad_input 2 "^feature_curves: error: 'malformed.xyz', line 4: value 2 'x' is not a number\n$"
+    ABSENT ${out}/dask_bad.polylines.txt ${out}/dask_bad_tiles
+    ARGS_AS_IS ${FEATURE_CURVES_DEBIAN_PYTHON} ${dask_driver} malformed.xyz -o ${out}/dask_bad.polylines.txt
+         --tile-dir ${out}/dask_bad_tiles --local-workers 2 --tool $<TARGET_FILE:feature_curves>)
+  set_tests_properties(feature_curves_cli_dask_bad_input PROPERTIES RESOURCE_LOCK dask_local_cluster)
+else()
+  message(STATUS "Feature_curves: Debian's python3-distributed not found (scripts/setup.sh installs it): "
+                 "the tests of the Dask driver skipped")
+endif()
+
 # Atomic outputs: a failed run leaves existing files as they were and no
 # temporary file; a successful one replaces them.
 feature_curves_cli_test(refused_keeps_files 3 "neighbor_radius_factor must be positive"

@@ -44,14 +44,17 @@ T median_of(std::vector<T>& values)
   return values[values.size() / 2];
 }
 
-// The local spacing of every point (see the header comment), from the rows of `graph`.
+// The local spacing of every point (see the header comment), from the
+// first `row_length` points of the rows of `graph` (all of them when 0: a
+// tiled run's graph may hold longer rows than the whole cloud's).
 template <class ConcurrencyTag, class GeomTraits>
 std::vector<double> local_spacings(const std::vector<typename GeomTraits::Point_3>& points,
-                                   const Neighbor_graph<GeomTraits>& graph)
+                                   const Neighbor_graph<GeomTraits>& graph, std::size_t row_length = 0)
 {
   const std::size_t n = points.size();
+  const std::size_t k = row_length > 0 ? std::min(row_length, graph.k()) : graph.k();
   std::vector<double> own = graph.template spacing_terms<ConcurrencyTag>(points), spacing(n, 0.0);
-  if (graph.k() < 2) return spacing;
+  if (k < 2) return spacing;
   // The median over the row, twice: over the two-ring of the point.
   const int passes = Local_scale_rules::spacing_passes;
   for (int pass = 0; pass < passes; ++pass) {
@@ -59,13 +62,21 @@ std::vector<double> local_spacings(const std::vector<typename GeomTraits::Point_
       thread_local std::vector<double> values;
       for (std::size_t i = begin; i < end; ++i) {
         values.clear();
-        for (std::size_t j = 0; j < graph.k(); ++j) values.push_back(own[graph.neighbors(i)[j]]);
+        for (std::size_t j = 0; j < k; ++j) values.push_back(own[graph.neighbors(i)[j]]);
         spacing[i] = median_of(values);
       }
     });
     if (pass + 1 < passes) own.swap(spacing);
   }
   return spacing;
+}
+
+// The local scale of a point of local spacing `spacing` in a cloud whose
+// median local spacing is `typical` (1 when either is unknown).
+inline double scale_of_spacing(double spacing, double typical)
+{
+  if (!(spacing > 0) || !(typical > 0)) return 1;
+  return std::min(Local_scale_rules::largest, std::max(1 / Local_scale_rules::largest, spacing / typical));
 }
 
 // The local scale of every point, into curvatures[i].local_scale: its local
@@ -85,9 +96,7 @@ void assign_local_scale(const std::vector<typename GeomTraits::Point_3>& points,
   if (!(typical > 0)) return;
   for_each_block<ConcurrencyTag>(spacing.size(), 4096, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
-      if (spacing[i] > 0)
-        curvatures[i].local_scale = std::min(Local_scale_rules::largest,
-                                             std::max(1 / Local_scale_rules::largest, spacing[i] / typical));
+      if (spacing[i] > 0) curvatures[i].local_scale = scale_of_spacing(spacing[i], typical);
   });
 }
 
