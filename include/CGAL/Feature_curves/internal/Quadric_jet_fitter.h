@@ -14,9 +14,11 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace CGAL {
 namespace Feature_curves {
@@ -33,17 +35,25 @@ struct Quadric_jet
   bool valid = false;
 };
 
-// Fits `count` points (the query point first) given as a callable
-// `point(i) -> Point_3`.
-template <class PointAccess>
-Quadric_jet fit_quadric_jet(std::size_t count, const PointAccess& point)
-{
-  Quadric_jet jet;
-  if (count < 6) return jet;
+// The fit's steps, in the order of `CGAL::Monge_via_jet_fitting`: the PCA
+// frame, the heights over its tangent plane, the least-squares quadric, the
+// Monge frame read from it.  Each step is a function so that it can be read
+// against the corresponding step of CGAL; together they do the arithmetic of
+// the single function they were, in the same order, to the last bit.
 
-  // PCA of the neighbourhood, as CGAL computes it (sums divided as it goes),
-  // but relative to the query point: CGAL's absolute sums of squares lose
-  // every digit of the spread on a cloud far from the origin.
+// The fitting frame: v1, v2 span the tangent plane, v3 is the normal guess.
+struct Jet_frame
+{
+  Eigen::Vector3d v1, v2, v3;
+};
+
+// PCA of the neighbourhood, as CGAL computes it (sums divided as it goes),
+// but relative to the query point: CGAL's absolute sums of squares lose
+// every digit of the spread on a cloud far from the origin.  Sets the PCA
+// values of `jet`.
+template <class PointAccess>
+Jet_frame pca_frame(std::size_t count, const PointAccess& point, Quadric_jet& jet)
+{
   const auto p0 = point(0);
   const double o[3] = {CGAL::to_double(p0.x()), CGAL::to_double(p0.y()), CGAL::to_double(p0.z())};
   double mean[3] = {0, 0, 0}, second[6] = {0, 0, 0, 0, 0, 0};
@@ -66,28 +76,41 @@ Quadric_jet fit_quadric_jet(std::size_t count, const PointAccess& point)
                                                                                         vectors);
   jet.pca_largest = values[2];
   jet.pca_middle = values[1];
-  Eigen::Vector3d v1(vectors[6], vectors[7], vectors[8]), v2(vectors[3], vectors[4], vectors[5]),
-    v3(vectors[0], vectors[1], vectors[2]);
-  if (v1.cross(v2).dot(v3) < 0) v1 = -v1; // CGAL's switch_to_direct_orientation
+  Jet_frame frame{Eigen::Vector3d(vectors[6], vectors[7], vectors[8]),
+                  Eigen::Vector3d(vectors[3], vectors[4], vectors[5]),
+                  Eigen::Vector3d(vectors[0], vectors[1], vectors[2])};
+  if (frame.v1.cross(frame.v2).dot(frame.v3) < 0) frame.v1 = -frame.v1; // CGAL's switch_to_direct_orientation
+  return frame;
+}
 
-  // Heights over the tangent plane, relative to the query point, and the
-  // preconditioning of CGAL (mean of |x| + |y|, halved).
-  thread_local std::vector<std::array<double, 3>> local;
+// The points in the frame, relative to the query point, into `local`, and
+// CGAL's preconditioning: the mean of |x| + |y|, halved (returned).
+template <class PointAccess>
+double heights_over_frame(std::size_t count, const PointAccess& point, const Jet_frame& frame,
+                          std::vector<std::array<double, 3>>& local)
+{
   local.resize(count);
   double precondition = 0;
+  const auto p0 = point(0);
   const Eigen::Vector3d origin(CGAL::to_double(p0.x()), CGAL::to_double(p0.y()), CGAL::to_double(p0.z()));
   for (std::size_t i = 0; i < count; ++i) {
     const auto p = point(i);
     const Eigen::Vector3d d =
       Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())) - origin;
-    local[i] = {v1.dot(d), v2.dot(d), v3.dot(d)};
+    local[i] = {frame.v1.dot(d), frame.v2.dot(d), frame.v3.dot(d)};
     precondition += std::abs(local[i][0]) + std::abs(local[i][1]);
   }
-  precondition /= 2.0 * double(count);
-  if (!(precondition > 0)) return jet;
+  return precondition / (2.0 * double(count));
+}
 
-  // Normal equations of z = A0 + A1 x + A2 y + A3 x^2/2 + A4 xy + A5 y^2/2,
-  // in preconditioned coordinates.
+// The coefficients A of z = A0 + A1 x + A2 y + A3 x^2/2 + A4 xy + A5 y^2/2
+// that fit the heights best, solved on the normal equations in
+// preconditioned coordinates (then scaled back), and the root mean square
+// residual of that fit; false when the equations are singular.
+inline bool fit_quadric(const std::vector<std::array<double, 3>>& local, double precondition,
+                        Eigen::Matrix<double, 6, 1>& A, double& residual)
+{
+  const std::size_t count = local.size();
   Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
   double zz = 0;
@@ -102,19 +125,33 @@ Quadric_jet fit_quadric_jet(std::size_t count, const PointAccess& point)
   }
   normal = normal.selfadjointView<Eigen::Upper>();
   const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> solver(normal);
-  if (solver.info() != Eigen::Success) return jet;
-  Eigen::Matrix<double, 6, 1> A = solver.solve(rhs);
+  if (solver.info() != Eigen::Success) return false;
+  A = solver.solve(rhs);
   // Residual sum of squares of the least-squares fit: z.z - A.(M^T z).
   const double rss = std::max(0.0, zz - A.dot(rhs));
-  jet.residual = std::sqrt(rss / double(count));
+  residual = std::sqrt(rss / double(count));
   A[1] /= precondition;
   A[2] /= precondition;
   for (int i = 3; i < 6; ++i) A[i] /= precondition * precondition;
+  return true;
+}
 
-  // The Monge frame and the Weingarten map at the origin, as CGAL derives them.
+// The principal curvatures and frame of the quadric at the origin, in the
+// fitting frame's coordinates.
+struct Monge_frame
+{
+  Eigen::Vector3d d_max, d_min, n;
+  double k_max = 0, k_min = 0;
+};
+
+// The Monge frame and the Weingarten map at the origin, as CGAL derives them
+// from the coefficients of fit_quadric().
+inline Monge_frame monge_frame(const Eigen::Matrix<double, 6, 1>& A)
+{
+  Monge_frame monge;
   const double norm2 = 1 + A[1] * A[1] + A[2] * A[2];
-  Eigen::Vector3d n(-A[1], -A[2], 1.0);
-  n /= std::sqrt(norm2);
+  monge.n = Eigen::Vector3d(-A[1], -A[2], 1.0);
+  monge.n /= std::sqrt(norm2);
   const double e = 1 + A[1] * A[1], f = A[1] * A[2], g = 1 + A[2] * A[2];
   const double l = A[3], m = A[4], nn = A[5];
   const double scale = 1.0 / (std::sqrt(norm2) * norm2);
@@ -134,19 +171,39 @@ Quadric_jet fit_quadric_jet(std::size_t count, const PointAccess& point)
   std::array<double, 2> eval;
   std::array<double, 4> evec;
   CGAL::Default_diagonalize_traits<double, 2>::diagonalize_selfadjoint_covariance_matrix(w, eval, evec);
-  Eigen::Vector3d d_max = evec[2] * Y + evec[3] * Z, d_min = evec[0] * Y + evec[1] * Z;
-  if (d_max.cross(d_min).dot(n) < 0) d_max = -d_max;
+  monge.d_max = evec[2] * Y + evec[3] * Z;
+  monge.d_min = evec[0] * Y + evec[1] * Z;
+  if (monge.d_max.cross(monge.d_min).dot(monge.n) < 0) monge.d_max = -monge.d_max;
+  monge.k_max = eval[1];
+  monge.k_min = eval[0];
+  return monge;
+}
+
+// Fits `count` points (the query point first) given as a callable
+// `point(i) -> Point_3`.
+template <class PointAccess>
+Quadric_jet fit_quadric_jet(std::size_t count, const PointAccess& point)
+{
+  Quadric_jet jet;
+  if (count < 6) return jet;
+  const Jet_frame frame = pca_frame(count, point, jet);
+  thread_local std::vector<std::array<double, 3>> local; // no allocation once grown
+  const double precondition = heights_over_frame(count, point, frame, local);
+  if (!(precondition > 0)) return jet;
+  Eigen::Matrix<double, 6, 1> A;
+  if (!fit_quadric(local, precondition, A, jet.residual)) return jet;
+  const Monge_frame monge = monge_frame(A);
 
   // Back to world coordinates: the fitting frame's rows are v1, v2, v3.
   auto world = [&](const Eigen::Vector3d& u) {
-    const Eigen::Vector3d r = u[0] * v1 + u[1] * v2 + u[2] * v3;
+    const Eigen::Vector3d r = u[0] * frame.v1 + u[1] * frame.v2 + u[2] * frame.v3;
     return std::array<double, 3>{r[0], r[1], r[2]};
   };
-  jet.d1 = world(d_max);
-  jet.d2 = world(d_min);
-  jet.n = world(n);
-  jet.k1 = eval[1];
-  jet.k2 = eval[0];
+  jet.d1 = world(monge.d_max);
+  jet.d2 = world(monge.d_min);
+  jet.n = world(monge.n);
+  jet.k1 = monge.k_max;
+  jet.k2 = monge.k_min;
   jet.valid = std::isfinite(jet.k1) && std::isfinite(jet.k2);
   return jet;
 }
