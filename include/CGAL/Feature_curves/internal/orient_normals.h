@@ -111,102 +111,181 @@ Uninitialized_vector<std::uint64_t> weighted_tree_edges(const std::vector<typena
 // but keeps of it only what the orientation needs: each point's `component`
 // (a point of it) and the `parity` of the number of flipping edges
 // (`flips(u, v)`) on the forest's path from the point to its component's
-// label.  In each round every component takes its lightest edge to
+// label.  In each round (run()) every component takes its lightest edge to
 // another and hooks to the component across it, except the smaller of two
 // components that chose the same edge; chains of hooks are followed to their
 // end by pointer jumping, then every point takes its new label and parity.
 // Every step runs in parallel with Parallel_tag, and none walks the tree.
 template <class ConcurrencyTag, class EndsOf, class Flips>
-void spanning_forest_parity(std::size_t n, Uninitialized_vector<std::uint64_t> edges, const EndsOf& ends_of,
-                            const Flips& flips, std::vector<std::uint32_t>& component,
-                            std::vector<char>& parity)
+class Spanning_forest_parity
 {
-  constexpr std::uint64_t no_edge = std::numeric_limits<std::uint64_t>::max();
-  component.resize(n);
-  std::iota(component.begin(), component.end(), 0u);
-  parity.assign(n, 0);
-  std::unique_ptr<std::atomic<std::uint64_t>[]> lightest(new std::atomic<std::uint64_t>[n]);
-  for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t c = begin; c < end; ++c) lightest[c].store(no_edge, std::memory_order_relaxed);
-  });
-  auto offer = [&](std::uint32_t c, std::uint64_t value) {
-    std::uint64_t current = lightest[c].load(std::memory_order_relaxed);
-    while (value < current && !lightest[c].compare_exchange_weak(current, value, std::memory_order_relaxed)) {
+public:
+  Spanning_forest_parity(std::size_t n, Uninitialized_vector<std::uint64_t> edges, const EndsOf& ends_of,
+                         const Flips& flips, std::vector<std::uint32_t>& component, std::vector<char>& parity)
+    : m_n(n), m_edges(std::move(edges)), m_ends_of(ends_of), m_flips(flips), m_component(component),
+      m_parity(parity), m_lightest(new std::atomic<std::uint64_t>[n]), m_roots(n), m_hook(n), m_next_hook(n),
+      m_flip(n), m_next_flip(n)
+  {
+    m_component.resize(n);
+    std::iota(m_component.begin(), m_component.end(), 0u);
+    m_parity.assign(n, 0);
+    for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c) m_lightest[c].store(no_edge, std::memory_order_relaxed);
+    });
+    const std::size_t blocks = (m_edges.size() + block - 1) / block;
+    m_live.resize(blocks);
+    for (std::size_t b = 0; b < blocks; ++b) m_live[b] = std::min(block, m_edges.size() - b * block);
+    std::iota(m_roots.begin(), m_roots.end(), 0u);
+  }
+
+  // The rounds, until no edge joins two components.
+  void run()
+  {
+    while (std::accumulate(m_live.begin(), m_live.end(), std::size_t(0)) > 0) {
+      offer_lightest_edges();
+      choose_hooks();
+      follow_hooks();
+      relabel_points();
+      retire_hooked_roots();
+      drop_inner_edges();
     }
-  };
+  }
+
+private:
+  static constexpr std::uint64_t no_edge = std::numeric_limits<std::uint64_t>::max();
   // The edges stay in fixed blocks, each holding its live edges at its front:
   // dropping edges never moves them across blocks.
-  const std::size_t block = 16384, blocks = (edges.size() + block - 1) / block;
-  std::vector<std::size_t> live(blocks);
-  for (std::size_t b = 0; b < blocks; ++b) live[b] = std::min(block, edges.size() - b * block);
-  auto for_each_edge_block = [&](const auto& f) {
-    for_each_block<ConcurrencyTag>(blocks, 1, [&](std::size_t b, std::size_t) {
-      f(b, edges.begin() + std::ptrdiff_t(b * block), edges.begin() + std::ptrdiff_t(b * block + live[b]));
+  static constexpr std::size_t block = 16384;
+
+  // The smallest packed edge offered to component c wins, whatever the order
+  // of the offers (lock-free, so the threads need not agree on one).
+  void offer(std::uint32_t c, std::uint64_t value)
+  {
+    std::uint64_t current = m_lightest[c].load(std::memory_order_relaxed);
+    while (value < current && !m_lightest[c].compare_exchange_weak(current, value, std::memory_order_relaxed)) {
+    }
+  }
+
+  template <class F>
+  void for_each_edge_block(const F& f)
+  {
+    for_each_block<ConcurrencyTag>(m_live.size(), 1, [&](std::size_t b, std::size_t) {
+      f(b, m_edges.begin() + std::ptrdiff_t(b * block), m_edges.begin() + std::ptrdiff_t(b * block + m_live[b]));
     });
-  };
-  // hook[c], flip[c]: where root c points and the parity of that step; two
-  // copies for the pointer jumping, which reads one and writes the other.
-  std::vector<std::uint32_t> roots(n), hook(n), next_hook(n);
-  std::vector<char> flip(n), next_flip(n);
-  std::iota(roots.begin(), roots.end(), 0u);
-  while (std::accumulate(live.begin(), live.end(), std::size_t(0)) > 0) {
+  }
+
+  // Every live edge is offered to the components of both its ends.
+  void offer_lightest_edges()
+  {
     for_each_edge_block([&](std::size_t, auto first, auto last) {
       for (auto e = first; e != last; ++e) {
-        const auto [u, v] = ends_of(*e);
-        const std::uint32_t cu = component[u], cv = component[v];
+        const auto [u, v] = m_ends_of(*e);
+        const std::uint32_t cu = m_component[u], cv = m_component[v];
         if (cu == cv) continue;
         offer(cu, *e);
         offer(cv, *e);
       }
     });
-    for_each_block<ConcurrencyTag>(roots.size(), 4096, [&](std::size_t begin, std::size_t end) {
+  }
+
+  // Each root hooks to the component across its lightest edge, with the
+  // parity of that step; of two roots that chose the same edge, the smaller
+  // stays a root, so that the hooks make no cycle.
+  void choose_hooks()
+  {
+    for_each_block<ConcurrencyTag>(m_roots.size(), 4096, [&](std::size_t begin, std::size_t end) {
       for (std::size_t r = begin; r < end; ++r) {
-        const std::uint32_t c = roots[r];
-        const std::uint64_t chosen = lightest[c].load(std::memory_order_relaxed);
-        hook[c] = c;
-        flip[c] = 0;
+        const std::uint32_t c = m_roots[r];
+        const std::uint64_t chosen = m_lightest[c].load(std::memory_order_relaxed);
+        m_hook[c] = c;
+        m_flip[c] = 0;
         if (chosen == no_edge) continue;
-        auto [u, v] = ends_of(chosen);
-        if (component[u] != c) std::swap(u, v);
-        const std::uint32_t d = component[v];
-        if (c < d && lightest[d].load(std::memory_order_relaxed) == chosen) continue;
-        hook[c] = d;
-        flip[c] = char(parity[u] ^ parity[v] ^ char(flips(u, v)));
+        auto [u, v] = m_ends_of(chosen);
+        if (m_component[u] != c) std::swap(u, v);
+        const std::uint32_t d = m_component[v];
+        if (c < d && m_lightest[d].load(std::memory_order_relaxed) == chosen) continue;
+        m_hook[c] = d;
+        m_flip[c] = char(m_parity[u] ^ m_parity[v] ^ char(m_flips(u, v)));
       }
     });
+  }
+
+  // Pointer jumping: each root's hook becomes the end of its chain of hooks,
+  // its flip the parity of the whole chain.  Reads one copy and writes the
+  // other, so that the steps of a round do not see each other.
+  void follow_hooks()
+  {
     for (bool moved = true; moved;) {
       std::atomic<bool> any(false);
-      for_each_block<ConcurrencyTag>(roots.size(), 4096, [&](std::size_t begin, std::size_t end) {
+      for_each_block<ConcurrencyTag>(m_roots.size(), 4096, [&](std::size_t begin, std::size_t end) {
         bool mine = false;
         for (std::size_t r = begin; r < end; ++r) {
-          const std::uint32_t c = roots[r], d = hook[c];
-          next_hook[c] = hook[d];
-          next_flip[c] = char(flip[c] ^ flip[d]);
-          mine |= hook[d] != d;
+          const std::uint32_t c = m_roots[r], d = m_hook[c];
+          m_next_hook[c] = m_hook[d];
+          m_next_flip[c] = char(m_flip[c] ^ m_flip[d]);
+          mine |= m_hook[d] != d;
         }
         if (mine) any.store(true, std::memory_order_relaxed);
       });
-      std::swap(hook, next_hook);
-      std::swap(flip, next_flip);
+      std::swap(m_hook, m_next_hook);
+      std::swap(m_flip, m_next_flip);
       moved = any.load();
     }
-    for_each_block<ConcurrencyTag>(n, 16384, [&](std::size_t begin, std::size_t end) {
+  }
+
+  // Every point takes the label its component hooked to, and the parity of
+  // the path to it.
+  void relabel_points()
+  {
+    for_each_block<ConcurrencyTag>(m_n, 16384, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i) {
-        const std::uint32_t c = component[i];
-        component[i] = hook[c];
-        parity[i] = char(parity[i] ^ flip[c]);
+        const std::uint32_t c = m_component[i];
+        m_component[i] = m_hook[c];
+        m_parity[i] = char(m_parity[i] ^ m_flip[c]);
       }
     });
-    for (std::uint32_t c : roots) lightest[c].store(no_edge, std::memory_order_relaxed);
-    roots.erase(std::remove_if(roots.begin(), roots.end(), [&](std::uint32_t c) { return hook[c] != c; }),
-                roots.end());
+  }
+
+  // The roots' offers are cleared for the next round; the roots that hooked
+  // are roots no more.
+  void retire_hooked_roots()
+  {
+    for (std::uint32_t c : m_roots) m_lightest[c].store(no_edge, std::memory_order_relaxed);
+    m_roots.erase(std::remove_if(m_roots.begin(), m_roots.end(), [&](std::uint32_t c) { return m_hook[c] != c; }),
+                  m_roots.end());
+  }
+
+  // Edges inside one component can no longer be chosen.
+  void drop_inner_edges()
+  {
     for_each_edge_block([&](std::size_t b, auto first, auto last) {
-      live[b] = std::size_t(std::remove_if(first, last, [&](std::uint64_t e) {
-                              const auto [u, v] = ends_of(e);
-                              return component[u] == component[v];
-                            }) - first);
+      m_live[b] = std::size_t(std::remove_if(first, last, [&](std::uint64_t e) {
+                                const auto [u, v] = m_ends_of(e);
+                                return m_component[u] == m_component[v];
+                              }) - first);
     });
   }
+
+  std::size_t m_n;
+  Uninitialized_vector<std::uint64_t> m_edges;
+  const EndsOf& m_ends_of;
+  const Flips& m_flips;
+  std::vector<std::uint32_t>& m_component;
+  std::vector<char>& m_parity;
+  std::unique_ptr<std::atomic<std::uint64_t>[]> m_lightest; // by root: the smallest edge offered
+  std::vector<std::size_t> m_live;                          // by block of edges: its live edges
+  // m_hook[c], m_flip[c]: where root c points and the parity of that step;
+  // two copies for the pointer jumping.
+  std::vector<std::uint32_t> m_roots, m_hook, m_next_hook;
+  std::vector<char> m_flip, m_next_flip;
+};
+
+template <class ConcurrencyTag, class EndsOf, class Flips>
+void spanning_forest_parity(std::size_t n, Uninitialized_vector<std::uint64_t> edges, const EndsOf& ends_of,
+                            const Flips& flips, std::vector<std::uint32_t>& component,
+                            std::vector<char>& parity)
+{
+  Spanning_forest_parity<ConcurrencyTag, EndsOf, Flips>(n, std::move(edges), ends_of, flips, component, parity).run();
 }
 
 // Returns, for each point, +1 to keep its normal and -1 to flip it.  Points
@@ -216,12 +295,12 @@ void spanning_forest_parity(std::size_t n, Uninitialized_vector<std::uint64_t> e
 // make it costly.
 //
 // The signs propagate along a minimum spanning forest of the neighbour graph
-// from the highest point of each component.  Prim's algorithm with a binary
-// heap took two thirds of phase 1 on 173k points; Kruskal's on radix-sorted
-// edges a fifth of it; Borůvka's, which needs no sort and runs in parallel,
-// gives the same forest faster still, and carries the parity of each path
-// as it merges, so that no serial walk of the tree is left.  The result does
-// not depend on ConcurrencyTag.
+// from the highest point of each component.  The forest is Borůvka's
+// (spanning_forest_parity), which needs no sort and runs in parallel, and
+// carries the parity of each path as it merges, so that no serial walk of the
+// tree is left (Prim's with a heap and Kruskal's on sorted edges, the same
+// forest, are serial and slower).  The result does not depend on
+// ConcurrencyTag.
 template <class ConcurrencyTag, class GeomTraits, class NormalOf>
 std::vector<signed char>
 orient_normals_along_mst(const std::vector<typename GeomTraits::Point_3>& points,
