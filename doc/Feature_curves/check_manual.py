@@ -24,9 +24,11 @@
 #   a declaration written for Doxygen (#ifdef DOXYGEN_RUNNING) has the template
 #   and parameters of the one compiled (#else).
 # Named parameters.  Every row of every \cgalNamedParamsBegin table of a
-#   public header has a description, a type and a default; \cgalParamNBegin
-#   names one of CGAL's parameters and \fcParamNBegin one of the package's; the
-#   type of an output map names its key.
+#   public header, the Doxyfile's aliases expanded (the rows that several
+#   tables share are aliases of named_parameters.doxyfile), has a description,
+#   a type and a default; \cgalParamNBegin names one of CGAL's parameters and
+#   \fcParamNBegin one of the package's; the type of an output map names its
+#   key; a table names no shared row that is not defined.
 # Licence.  Every header under include/ starts with the SPDX line, and
 #   LICENSE names the licence and where Debian installs its text.
 import os
@@ -48,15 +50,20 @@ def squeeze(text):
 
 # ---------------------------------------------------------------- Doxyfile
 
-def doxyfile_values(path):
-    values = {}
+def doxyfile_values(path, values=None):
+    """The settings of a Doxyfile, with the files it @INCLUDEs (relative to its folder)."""
+    values = {} if values is None else values
     text = open(path, encoding="utf-8").read().replace("\\\n", " ")
     for line in text.splitlines():
+        include = re.match(r"^\s*@INCLUDE\s*=\s*(\S+)\s*$", line)
+        if include:
+            doxyfile_values(os.path.join(os.path.dirname(path), include.group(1)), values)
+            continue
         m = re.match(r"^\s*([A-Z_]+)\s*(\+?=)\s*(.*)$", line)
         if not m:
             continue
-        items = re.findall(r'"[^"]*"|\S+', m.group(3))
-        items = [i.strip('"') for i in items]
+        items = re.findall(r'"(?:[^"\\]|\\.)*"|\S+', m.group(3))
+        items = [i[1:-1] if i.startswith('"') else i for i in items]
         if m.group(2) == "+=":
             values.setdefault(m.group(1), []).extend(items)
         else:
@@ -327,14 +334,41 @@ def check_doxygen_declarations(header):
 
 # ---------------------------------------------------------------- named parameters
 
-def check_named_parameter_tables(header, cgal_parameters, own_parameters):
-    text = open(header, encoding="utf-8").read()
+def row_aliases(values):
+    """The Doxyfile's aliases that stand for rows of a named-parameter table
+    (without arguments, replaced by rows or by other such aliases), by name:
+    name -> replacement.  The commands that draw a table are left alone."""
+    aliases = {}
+    for item in values.get("ALIASES", []):
+        m = re.match(r"^(\w+)=(.*)$", item, re.S)
+        if m and ("ParamNBegin{" in m.group(2) or "\\fcNamedParam" in m.group(2)):
+            aliases[m.group(1)] = m.group(2)
+    return aliases
+
+
+def expand_aliases(text, aliases):
+    """`text` with every \\name of `aliases` replaced, as Doxygen does, nested
+    ones included (the replacements hold no line break, so lines keep their
+    numbers)."""
+    command = re.compile(r"\\(\w+)(?![\w{])")
+    for _ in range(10):
+        expanded = command.sub(lambda m: aliases.get(m.group(1), m.group(0)), text)
+        if expanded == text:
+            break
+        text = expanded
+    return text
+
+
+def check_named_parameter_tables(header, cgal_parameters, own_parameters, aliases):
+    text = expand_aliases(open(header, encoding="utf-8").read(), aliases)
     where = os.path.relpath(header)
     for table in re.finditer(r"\\cgalNamedParamsBegin(.*?)\\cgalNamedParamsEnd", text, re.S):
         line = text.count("\n", 0, table.start()) + 1
         rows = re.findall(r"\\(cgalParamNBegin|fcParamNBegin)\{(\w+)\}(.*?)\\cgalParamNEnd", table.group(1), re.S)
         if not rows:
             fail(f"{where}:{line}", "a named-parameter table without rows")
+        for unknown in re.findall(r"\\(fcNamedParams?\w*)", table.group(1)):
+            fail(f"{where}:{line}", f"\\{unknown}: no such shared row in named_parameters.doxyfile")
         for kind, name, body in rows:
             for field in ("cgalParamDescription", "cgalParamType", "cgalParamDefault"):
                 if len(re.findall(r"\\" + field + r"\{", body)) != 1:
@@ -443,7 +477,7 @@ def main():
     if not cgal_parameters:
         fail(interface, "lists no named parameter")
     for header in headers:
-        check_named_parameter_tables(header, cgal_parameters, set(own_parameters))
+        check_named_parameter_tables(header, cgal_parameters, set(own_parameters), row_aliases(values))
 
     # Licence.
     spdx = "// SPDX-License-Identifier: GPL-3.0-or-later"

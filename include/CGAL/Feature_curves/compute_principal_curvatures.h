@@ -67,47 +67,8 @@ inline void check_fit_parameters(const Detection_parameters& p)
   `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
   `std::optional`, an empty one meaning the default:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
-        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
-        whose normal points more than 120 degrees away are left out of the fit (and of the noise
-        estimate)}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
-      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
-        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
-        `CGAL::Point_set_3` with normals, its normal map}
-    \cgalParamNEnd
-    \cgalParamNBegin{geom_traits}
-      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
-      \cgalParamType{a model of `Kernel`}
-      \cgalParamDefault{the kernel of the point type of `point_map`
-        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
-    \cgalParamNEnd
-    \fcParamNBegin{number_of_neighbors}
-      \cgalParamDescription{`k`, the points of each jet fit, the point itself included (phase 1)}
-      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
-        10000}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
-        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting}
-      \cgalParamDescription{the degree of the jet fitted at each point (phase 1)}
-      \cgalParamType{an integer in [2, 4]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_monge}
-      \cgalParamDescription{the degree of the Monge form read from the jet}
-      \cgalParamType{an integer in [2, `degree_fitting`]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
+    \fcNamedParamsInput
+    \fcNamedParamsFit
     \fcParamNBegin{neighbor_search}
       \cgalParamDescription{the exact k-nearest-neighbour search of phase 1; every model gives the
         same neighbours (ties go to the smaller index), so the result does not depend on it}
@@ -122,12 +83,7 @@ inline void check_fit_parameters(const Detection_parameters& p)
         (CGAL's `Monge_via_jet_fitting`)}
       \cgalParamDefault{`Quadric_jet_fitter()`}
     \cgalParamNEnd
-    \cgalParamNBegin{callback}
-      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the
-        computation, which then returns an empty vector}
-      \cgalParamType{`std::function<bool(double)>`}
-      \cgalParamDefault{none: no progress reported}
-    \cgalParamNEnd
+    \fcNamedParamCallbackComputation
   \cgalNamedParamsEnd
 
   \returns one `Principal_curvatures<GeomTraits>` per input point, in input
@@ -177,30 +133,7 @@ compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::para
   \returns as the call above.
   \param np optional named parameters (the others are taken from `parameters`):
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
-        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
-        whose normal points more than 120 degrees away are left out of the fit (and of the noise
-        estimate)}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
-      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
-        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
-        `CGAL::Point_set_3` with normals, its normal map}
-    \cgalParamNEnd
-    \cgalParamNBegin{geom_traits}
-      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
-      \cgalParamType{a model of `Kernel`}
-      \cgalParamDefault{the kernel of the point type of `point_map`
-        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
-    \cgalParamNEnd
+    \fcNamedParamsInput
     \fcParamNBegin{neighbor_search}
       \cgalParamDescription{as in the call above}
       \cgalParamType{a model of `NeighborSearch`}
@@ -211,12 +144,7 @@ compute_principal_curvatures(const PointRange& points, const NP& np = CGAL::para
       \cgalParamType{a model of `JetFitter`}
       \cgalParamDefault{`Quadric_jet_fitter()`}
     \cgalParamNEnd
-    \cgalParamNBegin{callback}
-      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the
-        computation, which then returns an empty vector}
-      \cgalParamType{`std::function<bool(double)>`}
-      \cgalParamDefault{none: no progress reported}
-    \cgalParamNEnd
+    \fcNamedParamCallbackComputation
   \cgalNamedParamsEnd
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange,

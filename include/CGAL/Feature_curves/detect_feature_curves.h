@@ -84,47 +84,8 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
   `std::optional`, an empty one meaning the default:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
-        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
-        whose normal points more than 120 degrees away are left out of the fit (and of the noise
-        estimate)}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
-      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
-        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
-        `CGAL::Point_set_3` with normals, its normal map}
-    \cgalParamNEnd
-    \cgalParamNBegin{geom_traits}
-      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
-      \cgalParamType{a model of `Kernel`}
-      \cgalParamDefault{the kernel of the point type of `point_map`
-        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
-    \cgalParamNEnd
-    \fcParamNBegin{number_of_neighbors}
-      \cgalParamDescription{`k`, the points of each jet fit, the point itself included (phase 1)}
-      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
-        10000}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
-        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting}
-      \cgalParamDescription{the degree of the jet fitted at each point (phase 1)}
-      \cgalParamType{an integer in [2, 4]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_monge}
-      \cgalParamDescription{the degree of the Monge form read from the jet}
-      \cgalParamType{an integer in [2, `degree_fitting`]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
+    \fcNamedParamsInput
+    \fcNamedParamsFit
     \fcParamNBegin{neighbor_search}
       \cgalParamDescription{finds the neighbours of phase 1 (see `compute_principal_curvatures()`);
         the curves are the same with every model}
@@ -136,76 +97,11 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
       \cgalParamType{a model of `JetFitter`}
       \cgalParamDefault{`Quadric_jet_fitter()`}
     \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius}
-      \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
-        3}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`neighbor_radius_factor` times the average spacing s, times `sqrt(k / 24)`
-        when the noise raised `k` above 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighbor_radius_factor}
-      \cgalParamDescription{kappa, the default omega divided by the average spacing}
-      \cgalParamType{`double`, positive and finite}
-      \cgalParamDefault{2.5}
-    \cgalParamNEnd
-    \fcParamNBegin{ridge_threshold}
-      \cgalParamDescription{the curvature above which a point is a ridge candidate (the thesis'
-        `upper_bound`), in the inverse unit of the data; `+infinity` finds no ridges (phase 1)}
-      \cgalParamType{`double`, positive}
-      \cgalParamDefault{`0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
-    \cgalParamNEnd
-    \fcParamNBegin{valley_threshold}
-      \cgalParamDescription{the curvature below which a point is a valley candidate (the thesis'
-        `lower_bound`); `-infinity` finds no valleys}
-      \cgalParamType{`double`, negative}
-      \cgalParamDefault{`-0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighborhood_policy}
-      \cgalParamDescription{the neighbourhood in which phase 2 measures the linearity of each
-        candidate's neighbours}
-      \cgalParamType{a model of `CorrelationNeighborhood`: `Oriented_ellipsoid_neighborhood` or
-        `Growing_sphere_neighborhood`}
-      \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_threshold}
-      \cgalParamDescription{sigma_min, the linearity that a candidate's neighbourhood needs for it
-        to be kept (phase 2)}
-      \cgalParamType{`double` in [0, 1]}
-      \cgalParamDefault{0.75}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_radius}
-      \cgalParamDescription{delta, the size of the neighbourhood of phase 2}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{ellipsoid_ratio}
-      \cgalParamDescription{c, the short axes of the oriented ellipsoid over its long one}
-      \cgalParamType{`double` in (0, 1]}
-      \cgalParamDefault{0.5}
-    \cgalParamNEnd
-    \fcParamNBegin{gap_cone_angle}
-      \cgalParamDescription{xi, the half-angle, in degrees, of the cone around its tangent in which
-        a curve end looks for another (phase 4)}
-      \cgalParamType{`double` in (0, 90)}
-      \cgalParamDefault{30}
-    \cgalParamNEnd
-    \fcParamNBegin{maximum_gap_length}
-      \cgalParamDescription{the longest gap that phase 4 bridges}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`4 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{join_t_junctions}
-      \cgalParamDescription{whether phase 4 joins an end that points at the inside of another curve
-        of its type to it (a T-junction)}
-      \cgalParamType{`bool`}
-      \cgalParamDefault{`true`}
-    \cgalParamNEnd
-    \fcParamNBegin{minimum_curve_length}
-      \cgalParamDescription{curves shorter than this that touch no other curve are dropped (phase
-        4)}
-      \cgalParamType{`double`, a non-negative finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
+    \fcNamedParamsOmega
+    \fcNamedParamsThresholds
+    \fcNamedParamNeighborhoodPolicy
+    \fcNamedParamsCorrelation
+    \fcNamedParamsChaining
     \cgalParamNBegin{callback}
       \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the run: the
         result is then empty with `statistics.interrupted` set, and no property map is written

@@ -103,26 +103,9 @@ inline void check_correlation_parameters(const Detection_parameters& p)
   \param parameters the output of `resolve_detection_parameters()` on `points`
   \param np optional named parameters (the others are taken from `parameters`):
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \fcParamNBegin{neighborhood_policy}
-      \cgalParamDescription{the neighbourhood in which phase 2 measures the linearity of each
-        candidate's neighbours}
-      \cgalParamType{a model of `CorrelationNeighborhood`: `Oriented_ellipsoid_neighborhood` or
-        `Growing_sphere_neighborhood`}
-      \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`}
-    \cgalParamNEnd
-    \cgalParamNBegin{callback}
-      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the test, which
-        then returns an empty vector}
-      \cgalParamType{`std::function<bool(double)>`}
-      \cgalParamDefault{none: no progress reported}
-    \cgalParamNEnd
+    \fcNamedParamPointMap
+    \fcNamedParamNeighborhoodPolicy
+    \fcNamedParamCallbackTest
   \cgalNamedParamsEnd
 
   \returns the type of each point that passes, `Feature_type::NONE` for the others.
@@ -164,82 +147,11 @@ filter_feature_candidates(const PointRange& points, const std::vector<Principal_
   \returns as the call above.
   \param np optional named parameters:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \fcParamNBegin{neighborhood_policy}
-      \cgalParamDescription{the neighbourhood in which phase 2 measures the linearity of each
-        candidate's neighbours}
-      \cgalParamType{a model of `CorrelationNeighborhood`: `Oriented_ellipsoid_neighborhood` or
-        `Growing_sphere_neighborhood`}
-      \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`}
-    \cgalParamNEnd
-    \cgalParamNBegin{callback}
-      \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the test, which
-        then returns an empty vector}
-      \cgalParamType{`std::function<bool(double)>`}
-      \cgalParamDefault{none: no progress reported}
-    \cgalParamNEnd
-    \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals: used to measure the scale, when `neighbor_radius` is not given,
-        as `resolve_detection_parameters()` does}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
-      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
-        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
-        `CGAL::Point_set_3` with normals, its normal map}
-    \cgalParamNEnd
-    \fcParamNBegin{number_of_neighbors}
-      \cgalParamDescription{`k`, the points of each fit used to measure the scale, when `neighbor_radius`
-        is not given, as `resolve_detection_parameters()` does}
-      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
-        10000}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
-        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting}
-      \cgalParamDescription{the degree of the jets fitted to measure the noise, when
-        `neighbor_radius` is not given}
-      \cgalParamType{an integer in [2, 4]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_monge}
-      \cgalParamDescription{the degree of their Monge form}
-      \cgalParamType{an integer in [2, `degree_fitting`]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius}
-      \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
-        3}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`neighbor_radius_factor` times the average spacing s, times `sqrt(k / 24)`
-        when the noise raised `k` above 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighbor_radius_factor}
-      \cgalParamDescription{kappa, the default omega divided by the average spacing}
-      \cgalParamType{`double`, positive and finite}
-      \cgalParamDefault{2.5}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_threshold}
-      \cgalParamDescription{sigma_min, the linearity that a candidate's neighbourhood needs for it
-        to be kept (phase 2)}
-      \cgalParamType{`double` in [0, 1]}
-      \cgalParamDefault{0.75}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_radius}
-      \cgalParamDescription{delta, the size of the neighbourhood of phase 2}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{ellipsoid_ratio}
-      \cgalParamDescription{c, the short axes of the oriented ellipsoid over its long one}
-      \cgalParamType{`double` in (0, 1]}
-      \cgalParamDefault{0.5}
-    \cgalParamNEnd
+    \fcNamedParamPointMap
+    \fcNamedParamNeighborhoodPolicy
+    \fcNamedParamCallbackTest
+    \fcNamedParamsScale
+    \fcNamedParamsCorrelation
   \cgalNamedParamsEnd
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class PointRange, class GeomTraits,

@@ -292,13 +292,7 @@ grow_curves(const std::vector<typename GeomTraits::Point_3>& points,
   (omega is `parameters.neighbor_radius`)
   \param np optional named parameters (the others are taken from `parameters`):
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
+    \fcNamedParamPointMap
   \cgalNamedParamsEnd
   \returns the polylines, not yet chained (no junctions); its
   `statistics.parameters` is `parameters`.
@@ -330,53 +324,8 @@ grow_feature_curves(const PointRange& points, const std::vector<Principal_curvat
   \param features the output of `filter_feature_candidates()`
   \param np optional named parameters:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals: used to measure the scale, when `neighbor_radius` is not given,
-        as `resolve_detection_parameters()` does}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
-      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
-        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
-        `CGAL::Point_set_3` with normals, its normal map}
-    \cgalParamNEnd
-    \fcParamNBegin{number_of_neighbors}
-      \cgalParamDescription{`k`, the points of each fit used to measure the scale, when `neighbor_radius`
-        is not given, as `resolve_detection_parameters()` does}
-      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
-        10000}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
-        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting}
-      \cgalParamDescription{the degree of the jets fitted to measure the noise, when
-        `neighbor_radius` is not given}
-      \cgalParamType{an integer in [2, 4]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_monge}
-      \cgalParamDescription{the degree of their Monge form}
-      \cgalParamType{an integer in [2, `degree_fitting`]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius}
-      \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
-        3}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`neighbor_radius_factor` times the average spacing s, times `sqrt(k / 24)`
-        when the noise raised `k` above 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighbor_radius_factor}
-      \cgalParamDescription{kappa, the default omega divided by the average spacing}
-      \cgalParamType{`double`, positive and finite}
-      \cgalParamDefault{2.5}
-    \cgalParamNEnd
+    \fcNamedParamPointMap
+    \fcNamedParamsScale
   \cgalNamedParamsEnd
   \returns as the call above.
 */

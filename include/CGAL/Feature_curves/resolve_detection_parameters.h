@@ -72,13 +72,7 @@ Detection_parameters resolve_for_phase(const PointRange& points, const NP& np)
   the output maps) are left to the phases; every number also accepts a `std::optional`,
   an empty one meaning the default:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
+    \fcNamedParamPointMap
     \cgalParamNBegin{normal_map}
       \cgalParamDescription{normals: neighbours whose normal points more than 120 degrees away are
         left out of the noise estimate, as of the fits}
@@ -88,98 +82,18 @@ Detection_parameters resolve_for_phase(const PointRange& points, const NP& np)
         neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
         `CGAL::Point_set_3` with normals, its normal map}
     \cgalParamNEnd
-    \cgalParamNBegin{geom_traits}
-      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
-      \cgalParamType{a model of `Kernel`}
-      \cgalParamDefault{the kernel of the point type of `point_map`
-        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
-    \cgalParamNEnd
-    \fcParamNBegin{number_of_neighbors}
-      \cgalParamDescription{`k`, the points of each jet fit, the point itself included (phase 1)}
-      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
-        10000}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
-        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting}
-      \cgalParamDescription{the degree of the jet fitted at each point (phase 1)}
-      \cgalParamType{an integer in [2, 4]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_monge}
-      \cgalParamDescription{the degree of the Monge form read from the jet}
-      \cgalParamType{an integer in [2, `degree_fitting`]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
+    \fcNamedParamGeomTraits
+    \fcNamedParamsFit
     \fcParamNBegin{neighbor_search}
       \cgalParamDescription{the search of the neighbour graph that measures the scale (see
         `compute_principal_curvatures()`); every model measures the same}
       \cgalParamType{a model of `NeighborSearch`}
       \cgalParamDefault{`Point_kd_tree_search()`}
     \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius}
-      \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
-        3}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`neighbor_radius_factor` times the average spacing s, times `sqrt(k / 24)`
-        when the noise raised `k` above 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighbor_radius_factor}
-      \cgalParamDescription{kappa, the default omega divided by the average spacing}
-      \cgalParamType{`double`, positive and finite}
-      \cgalParamDefault{2.5}
-    \cgalParamNEnd
-    \fcParamNBegin{ridge_threshold}
-      \cgalParamDescription{the curvature above which a point is a ridge candidate (the thesis'
-        `upper_bound`), in the inverse unit of the data; `+infinity` finds no ridges (phase 1)}
-      \cgalParamType{`double`, positive}
-      \cgalParamDefault{`0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
-    \cgalParamNEnd
-    \fcParamNBegin{valley_threshold}
-      \cgalParamDescription{the curvature below which a point is a valley candidate (the thesis'
-        `lower_bound`); `-infinity` finds no valleys}
-      \cgalParamType{`double`, negative}
-      \cgalParamDefault{`-0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_threshold}
-      \cgalParamDescription{sigma_min, the linearity that a candidate's neighbourhood needs for it
-        to be kept (phase 2)}
-      \cgalParamType{`double` in [0, 1]}
-      \cgalParamDefault{0.75}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_radius}
-      \cgalParamDescription{delta, the size of the neighbourhood of phase 2}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{ellipsoid_ratio}
-      \cgalParamDescription{c, the short axes of the oriented ellipsoid over its long one}
-      \cgalParamType{`double` in (0, 1]}
-      \cgalParamDefault{0.5}
-    \cgalParamNEnd
-    \fcParamNBegin{gap_cone_angle}
-      \cgalParamDescription{xi, the half-angle, in degrees, of the cone around its tangent in which
-        a curve end looks for another (phase 4)}
-      \cgalParamType{`double` in (0, 90)}
-      \cgalParamDefault{30}
-    \cgalParamNEnd
-    \fcParamNBegin{maximum_gap_length}
-      \cgalParamDescription{the longest gap that phase 4 bridges}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`4 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{join_t_junctions}
-      \cgalParamDescription{whether phase 4 joins an end that points at the inside of another curve
-        of its type to it (a T-junction)}
-      \cgalParamType{`bool`}
-      \cgalParamDefault{`true`}
-    \cgalParamNEnd
-    \fcParamNBegin{minimum_curve_length}
-      \cgalParamDescription{curves shorter than this that touch no other curve are dropped (phase
-        4)}
-      \cgalParamType{`double`, a non-negative finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
+    \fcNamedParamsOmega
+    \fcNamedParamsThresholds
+    \fcNamedParamsCorrelation
+    \fcNamedParamsChaining
   \cgalNamedParamsEnd
   \throws Invalid_input_error on empty input, non-finite coordinates or
   normals, fewer distinct points than the jet needs, or a parameter out of
