@@ -50,9 +50,8 @@ struct Chaining_settings
 inline void check_chaining_parameters(const Detection_parameters& p)
 {
   check_positive_length(p.maximum_gap_length, "maximum_gap_length");
-  if (!(p.gap_cone_angle > 0 && p.gap_cone_angle < 90)) refuse("gap_cone_angle must be in (0, 90) degrees", p.gap_cone_angle);
-  if (!(p.minimum_curve_length >= 0) || !std::isfinite(p.minimum_curve_length))
-    refuse("minimum_curve_length must be a non-negative finite length", p.minimum_curve_length);
+  check_gap_cone_angle(p.gap_cone_angle);
+  check_minimum_curve_length(p.minimum_curve_length);
 }
 
 template <class GeomTraits>

@@ -80,9 +80,8 @@ inline void check_correlation_parameters(const Detection_parameters& p)
 {
   check_positive_length(p.correlation_radius, "correlation_radius");
   check_positive_length(p.neighbor_radius, "neighbor_radius");
-  if (!(p.ellipsoid_ratio > 0 && p.ellipsoid_ratio <= 1)) refuse("ellipsoid_ratio must be in (0, 1]", p.ellipsoid_ratio);
-  if (!(p.correlation_threshold >= 0 && p.correlation_threshold <= 1))
-    refuse("correlation_threshold must be in [0, 1]", p.correlation_threshold);
+  check_ellipsoid_ratio(p.ellipsoid_ratio);
+  check_correlation_threshold(p.correlation_threshold);
 }
 
 } // namespace internal

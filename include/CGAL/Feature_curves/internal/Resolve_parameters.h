@@ -39,6 +39,39 @@ inline double check_positive_length(double value, const char* name)
   return value;
 }
 
+// The ranges of the numbers that are not lengths, each stated once: checked
+// when they are resolved from named parameters and again when a phase takes
+// a Detection_parameters, which may come from anywhere.
+inline void check_ellipsoid_ratio(double c)
+{
+  if (!(c > 0 && c <= 1)) refuse("ellipsoid_ratio must be in (0, 1]", c);
+}
+
+inline void check_correlation_threshold(double sigma)
+{
+  if (!(sigma >= 0 && sigma <= 1)) refuse("correlation_threshold must be in [0, 1]", sigma);
+}
+
+inline void check_gap_cone_angle(double degrees)
+{
+  if (!(degrees > 0 && degrees < 90)) refuse("gap_cone_angle must be in (0, 90) degrees", degrees);
+}
+
+inline void check_minimum_curve_length(double length)
+{
+  if (!(length >= 0) || !std::isfinite(length))
+    refuse("minimum_curve_length must be a non-negative finite length", length);
+}
+
+// A number from `np`, or `fallback`, passed through `check` (one of the above).
+template <class NP, class Tag, class Check>
+double checked_parameter(const NP& np, Tag tag, double fallback, const Check& check)
+{
+  const double value = parameter_value(np, tag, fallback);
+  check(value);
+  return value;
+}
+
 // A length from `np` if given (then checked), `fallback` otherwise.
 template <class NP, class Tag>
 double length_parameter(const NP& np, Tag tag, double fallback, const char* name)
@@ -134,12 +167,10 @@ void resolve_correlation(const NP& np, Detection_parameters& p)
   p.correlation_radius = length_parameter(np, internal_np::correlation_radius,
                                           Default_parameters::correlation_radius_factor * p.neighbor_radius,
                                           "correlation_radius");
-  p.ellipsoid_ratio = parameter_value(np, internal_np::ellipsoid_ratio, Default_parameters::ellipsoid_ratio);
-  if (!(p.ellipsoid_ratio > 0 && p.ellipsoid_ratio <= 1)) refuse("ellipsoid_ratio must be in (0, 1]", p.ellipsoid_ratio);
-  p.correlation_threshold =
-    parameter_value(np, internal_np::correlation_threshold, Default_parameters::correlation_threshold);
-  if (!(p.correlation_threshold >= 0 && p.correlation_threshold <= 1))
-    refuse("correlation_threshold must be in [0, 1]", p.correlation_threshold);
+  p.ellipsoid_ratio =
+    checked_parameter(np, internal_np::ellipsoid_ratio, Default_parameters::ellipsoid_ratio, check_ellipsoid_ratio);
+  p.correlation_threshold = checked_parameter(np, internal_np::correlation_threshold,
+                                              Default_parameters::correlation_threshold, check_correlation_threshold);
 }
 
 // Phase 4, from omega = p.neighbor_radius.
@@ -149,15 +180,13 @@ void resolve_chaining(const NP& np, Detection_parameters& p)
   p.maximum_gap_length = length_parameter(np, internal_np::maximum_gap_length,
                                           Default_parameters::maximum_gap_factor * p.neighbor_radius,
                                           "maximum_gap_length");
-  p.gap_cone_angle = parameter_value(np, internal_np::gap_cone_angle, Default_parameters::gap_cone_angle);
-  if (!(p.gap_cone_angle > 0 && p.gap_cone_angle < 90))
-    refuse("gap_cone_angle must be in (0, 90) degrees", p.gap_cone_angle);
+  p.gap_cone_angle =
+    checked_parameter(np, internal_np::gap_cone_angle, Default_parameters::gap_cone_angle, check_gap_cone_angle);
   p.join_t_junctions =
     flag_parameter(np, internal_np::join_t_junctions, Default_parameters::join_t_junctions, "join_t_junctions");
-  p.minimum_curve_length = parameter_value(np, internal_np::minimum_curve_length,
-                                           Default_parameters::minimum_curve_length_factor * p.neighbor_radius);
-  if (!(p.minimum_curve_length >= 0) || !std::isfinite(p.minimum_curve_length))
-    refuse("minimum_curve_length must be a non-negative finite length", p.minimum_curve_length);
+  p.minimum_curve_length =
+    checked_parameter(np, internal_np::minimum_curve_length,
+                      Default_parameters::minimum_curve_length_factor * p.neighbor_radius, check_minimum_curve_length);
 }
 
 // Everything that follows from the scale: p.average_spacing and
