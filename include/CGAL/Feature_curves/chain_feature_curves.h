@@ -220,9 +220,7 @@ chain_feature_curves(const PointRange& points, const std::vector<Feature_type>& 
 
 /*!
   \ingroup PkgFeatureCurvesAlgorithms
-  Phase 4 with named parameters: as the call above with the parameters that
-  `resolve_detection_parameters(points, np)` resolves (the scale is measured
-  only when `neighbor_radius` is not given).
+  Phase 4 with named parameters: \fcAsResolvedFromNamedParameters.
 
   \param points the input points
   \param candidates the output of `select_feature_candidates()` on `points`

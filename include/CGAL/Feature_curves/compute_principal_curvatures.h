@@ -62,27 +62,9 @@ inline void check_fit_parameters(const Detection_parameters& p)
   \tparam PointRange a range of items that `point_map` maps to `Point_3`.
 
   \param points the input points
-  \param np optional named parameters, CGAL's (`CGAL::parameters`) and the package's
-  (`CGAL::Feature_curves::parameters`), joined with
-  `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
-  `std::optional`, an empty one meaning the default:
+  \param np \fcBothKindsOfNamedParameters:
   \cgalNamedParamsBegin
-    \fcNamedParamsInput
-    \fcNamedParamsFit
-    \fcParamNBegin{neighbor_search}
-      \cgalParamDescription{the exact k-nearest-neighbour search of phase 1; every model gives the
-        same neighbours (ties go to the smaller index), so the result does not depend on it}
-      \cgalParamType{a model of `NeighborSearch`: `Point_kd_tree_search` or
-        `Orthogonal_neighbor_search` (CGAL's `Orthogonal_k_neighbor_search`)}
-      \cgalParamDefault{`Point_kd_tree_search()`}
-    \cgalParamNEnd
-    \fcParamNBegin{jet_fitter}
-      \cgalParamDescription{the jet fit of phase 1; the models agree to rounding near the origin
-        (see `Monge_jet_fitter` far from it)}
-      \cgalParamType{a model of `JetFitter`: `Quadric_jet_fitter` or `Monge_jet_fitter`
-        (CGAL's `Monge_via_jet_fitting`)}
-      \cgalParamDefault{`Quadric_jet_fitter()`}
-    \cgalParamNEnd
+    \fcNamedParamsPhaseOne
     \fcNamedParamCallbackComputation
   \cgalNamedParamsEnd
 

@@ -79,26 +79,10 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   `std::vector<Point_3>`, a vector of point-normal pairs with maps, a `CGAL::Point_set_3`.
 
   \param points the input points
-  \param np optional named parameters, CGAL's (`CGAL::parameters`) and the package's
-  (`CGAL::Feature_curves::parameters`), joined with
-  `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
-  `std::optional`, an empty one meaning the default:
+  \param np \fcBothKindsOfNamedParameters:
   \cgalNamedParamsBegin
-    \fcNamedParamsInput
-    \fcNamedParamsFit
-    \fcParamNBegin{neighbor_search}
-      \cgalParamDescription{finds the neighbours of phase 1 (see `compute_principal_curvatures()`);
-        the curves are the same with every model}
-      \cgalParamType{a model of `NeighborSearch`}
-      \cgalParamDefault{`Point_kd_tree_search()`}
-    \cgalParamNEnd
-    \fcParamNBegin{jet_fitter}
-      \cgalParamDescription{fits the jets of phase 1 (see `compute_principal_curvatures()`)}
-      \cgalParamType{a model of `JetFitter`}
-      \cgalParamDefault{`Quadric_jet_fitter()`}
-    \cgalParamNEnd
-    \fcNamedParamsOmega
-    \fcNamedParamsThresholds
+    \fcNamedParamsPhaseOne
+    \fcNamedParamsOmegaAndThresholds
     \fcNamedParamNeighborhoodPolicy
     \fcNamedParamsCorrelation
     \fcNamedParamsChaining

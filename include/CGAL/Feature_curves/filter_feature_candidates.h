@@ -136,9 +136,7 @@ filter_feature_candidates(const PointRange& points, const std::vector<Principal_
 
 /*!
   \ingroup PkgFeatureCurvesAlgorithms
-  Phase 2 with named parameters: as the call above with the parameters that
-  `resolve_detection_parameters(points, np)` resolves (the scale is measured
-  only when `neighbor_radius` is not given).
+  Phase 2 with named parameters: \fcAsResolvedFromNamedParameters.
 
   \param points the input points
   \param curvatures the output of `compute_principal_curvatures()` on `points`

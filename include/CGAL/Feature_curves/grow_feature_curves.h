@@ -315,9 +315,7 @@ grow_feature_curves(const PointRange& points, const std::vector<Principal_curvat
 
 /*!
   \ingroup PkgFeatureCurvesAlgorithms
-  Phase 3 with named parameters: as the call above with the parameters that
-  `resolve_detection_parameters(points, np)` resolves (the scale is measured
-  only when `neighbor_radius` is not given).
+  Phase 3 with named parameters: \fcAsResolvedFromNamedParameters.
 
   \param points the input points
   \param curvatures the output of `compute_principal_curvatures()`

@@ -90,8 +90,7 @@ Detection_parameters resolve_for_phase(const PointRange& points, const NP& np)
       \cgalParamType{a model of `NeighborSearch`}
       \cgalParamDefault{`Point_kd_tree_search()`}
     \cgalParamNEnd
-    \fcNamedParamsOmega
-    \fcNamedParamsThresholds
+    \fcNamedParamsOmegaAndThresholds
     \fcNamedParamsCorrelation
     \fcNamedParamsChaining
   \cgalNamedParamsEnd
