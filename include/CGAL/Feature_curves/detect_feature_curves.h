@@ -56,6 +56,49 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   }
 }
 
+// The points that carry a type (ridge or valley): the counts of phases 1 and 2.
+inline std::size_t count_typed(const std::vector<Feature_type>& labels)
+{
+  std::size_t count = 0;
+  for (Feature_type t : labels) count += t != Feature_type::NONE;
+  return count;
+}
+
+// What an interrupted detection returns: no curves, the statistics so far.
+template <class GeomTraits>
+Feature_curve_network<GeomTraits> interrupted_network(const Detection_statistics& stats)
+{
+  Feature_curve_network<GeomTraits> empty;
+  empty.statistics = stats;
+  empty.statistics.interrupted = true;
+  return empty;
+}
+
+// The chained curves of phase 4 moved into `result`, with the counts of
+// phase 4 (the counts of the other phases are already in `result`).
+template <class GeomTraits>
+void take_chained_curves(Feature_curve_network<GeomTraits>& curves, Feature_curve_network<GeomTraits>& result)
+{
+  result.polylines = std::move(curves.polylines);
+  result.types = std::move(curves.types);
+  result.junctions = std::move(curves.junctions);
+  result.statistics.gaps_bridged = curves.statistics.gaps_bridged;
+  result.statistics.t_junctions = curves.statistics.t_junctions;
+  result.statistics.short_curves_removed = curves.statistics.short_curves_removed;
+}
+
+// The per-point results of phases 1 and 2 written to the output maps of
+// `np` that the user gave, duplicates of a point included.
+template <class PointRange, class NP, class Curvatures>
+void write_point_maps(const PointRange& points, const NP& np, const std::vector<std::uint32_t>& unique_index,
+                      const Curvatures& curvatures, const std::vector<Feature_type>& candidates,
+                      const std::vector<Feature_type>& features)
+{
+  write_point_map(points, np, internal_np::principal_curvatures_map, curvatures, unique_index);
+  write_point_map(points, np, internal_np::candidate_map, candidates, unique_index);
+  write_point_map(points, np, internal_np::feature_point_map, features, unique_index);
+}
+
 } // namespace internal
 
 /*!
@@ -157,12 +200,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   stats.distinct_points = pts.size();
 
   internal::Progress progress(internal::callback_of(np));
-  auto interrupted = [&]() {
-    Feature_curve_network<GT> empty;
-    empty.statistics = stats;
-    empty.statistics.interrupted = true;
-    return empty;
-  };
+  auto interrupted = [&]() { return internal::interrupted_network<GT>(stats); };
 
   // Phase 1: neighbours, spacing, noise, jets, orientation, candidates.
   std::vector<Principal_curvatures<GT>> curvatures;
@@ -175,7 +213,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
           internal::estimation_models_of(np)))
       return interrupted();
     candidates = select_feature_candidates<ConcurrencyTag>(curvatures, parameters);
-    for (Feature_type t : candidates) stats.candidates += t != Feature_type::NONE;
+    stats.candidates = internal::count_typed(candidates);
   }
 
   // Phase 2: linearity of the candidates' neighbourhoods.
@@ -187,7 +225,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
                                                      internal::Correlation_settings::from(parameters), progress,
                                                      features))
       return interrupted();
-    for (Feature_type t : features) stats.feature_points += t != Feature_type::NONE;
+    stats.feature_points = internal::count_typed(features);
   }
 
   // Phase 3: growing.
@@ -206,16 +244,8 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   }
   if (!progress.report(1.0)) return interrupted();
 
-  result.polylines = std::move(curves.polylines);
-  result.types = std::move(curves.types);
-  result.junctions = std::move(curves.junctions);
-  stats.gaps_bridged = curves.statistics.gaps_bridged;
-  stats.t_junctions = curves.statistics.t_junctions;
-  stats.short_curves_removed = curves.statistics.short_curves_removed;
-
-  internal::write_point_map(points, np, internal_np::principal_curvatures_map, curvatures, input.input.unique_index);
-  internal::write_point_map(points, np, internal_np::candidate_map, candidates, input.input.unique_index);
-  internal::write_point_map(points, np, internal_np::feature_point_map, features, input.input.unique_index);
+  internal::take_chained_curves(curves, result);
+  internal::write_point_maps(points, np, input.input.unique_index, curvatures, candidates, features);
   return result;
 }
 #endif // DOXYGEN_RUNNING
