@@ -56,6 +56,49 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   }
 }
 
+// The points that carry a type (ridge or valley): the counts of phases 1 and 2.
+inline std::size_t count_typed(const std::vector<Feature_type>& labels)
+{
+  std::size_t count = 0;
+  for (Feature_type t : labels) count += t != Feature_type::NONE;
+  return count;
+}
+
+// What an interrupted detection returns: no curves, the statistics so far.
+template <class GeomTraits>
+Feature_curve_network<GeomTraits> interrupted_network(const Detection_statistics& stats)
+{
+  Feature_curve_network<GeomTraits> empty;
+  empty.statistics = stats;
+  empty.statistics.interrupted = true;
+  return empty;
+}
+
+// The chained curves of phase 4 moved into `result`, with the counts of
+// phase 4 (the counts of the other phases are already in `result`).
+template <class GeomTraits>
+void take_chained_curves(Feature_curve_network<GeomTraits>& curves, Feature_curve_network<GeomTraits>& result)
+{
+  result.polylines = std::move(curves.polylines);
+  result.types = std::move(curves.types);
+  result.junctions = std::move(curves.junctions);
+  result.statistics.gaps_bridged = curves.statistics.gaps_bridged;
+  result.statistics.t_junctions = curves.statistics.t_junctions;
+  result.statistics.short_curves_removed = curves.statistics.short_curves_removed;
+}
+
+// The per-point results of phases 1 and 2 written to the output maps of
+// `np` that the user gave, duplicates of a point included.
+template <class PointRange, class NP, class Curvatures>
+void write_point_maps(const PointRange& points, const NP& np, const std::vector<std::uint32_t>& unique_index,
+                      const Curvatures& curvatures, const std::vector<Feature_type>& candidates,
+                      const std::vector<Feature_type>& features)
+{
+  write_point_map(points, np, internal_np::principal_curvatures_map, curvatures, unique_index);
+  write_point_map(points, np, internal_np::candidate_map, candidates, unique_index);
+  write_point_map(points, np, internal_np::feature_point_map, features, unique_index);
+}
+
 } // namespace internal
 
 /*!
@@ -79,133 +122,13 @@ void write_point_map(const PointRange& points, const NP& np, Tag tag, const Valu
   `std::vector<Point_3>`, a vector of point-normal pairs with maps, a `CGAL::Point_set_3`.
 
   \param points the input points
-  \param np optional named parameters, CGAL's (`CGAL::parameters`) and the package's
-  (`CGAL::Feature_curves::parameters`), joined with
-  `CGAL::Feature_curves::parameters::combine()`; every number also accepts a
-  `std::optional`, an empty one meaning the default:
+  \param np \fcBothKindsOfNamedParameters:
   \cgalNamedParamsBegin
-    \cgalParamNBegin{point_map}
-      \cgalParamDescription{the position of each item of `points`}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Point_3` of a CGAL kernel}
-      \cgalParamDefault{`CGAL::Identity_property_map<Point_3>` (the items are the points); for a
-        `CGAL::Point_set_3`, its point map}
-    \cgalParamNEnd
-    \cgalParamNBegin{normal_map}
-      \cgalParamDescription{normals that fix the orientation: ridges are convex for them (their
-        length does not matter).  They also keep each fit on its side of a thin wall: neighbours
-        whose normal points more than 120 degrees away are left out of the fit (and of the noise
-        estimate)}
-      \cgalParamType{a model of `ReadablePropertyMap` whose key type is the value type of
-        `PointRange` (an item of `points`) and whose value type is `Vector_3`}
-      \cgalParamDefault{none: the normals of the fits, oriented along a minimum spanning tree of the
-        neighbour graph, the highest point's towards +z (outward on closed surfaces); for a
-        `CGAL::Point_set_3` with normals, its normal map}
-    \cgalParamNEnd
-    \cgalParamNBegin{geom_traits}
-      \cgalParamDescription{the geometric traits: `GeomTraits` of the result}
-      \cgalParamType{a model of `Kernel`}
-      \cgalParamDefault{the kernel of the point type of `point_map`
-        (`CGAL::Kernel_traits<Point_3>::Kernel`)}
-    \cgalParamNEnd
-    \fcParamNBegin{number_of_neighbors}
-      \cgalParamDescription{`k`, the points of each jet fit, the point itself included (phase 1)}
-      \cgalParamType{an integer, from the number of coefficients of the jet (6 for degree 2) to
-        10000}
-      \cgalParamDefault{24, raised on noisy clouds: with the noise sigma (the median residual of the
-        fits) and the average spacing s, `24 sigma / (0.1 s)` when sigma > 0.1 s, at most 256}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_fitting}
-      \cgalParamDescription{the degree of the jet fitted at each point (phase 1)}
-      \cgalParamType{an integer in [2, 4]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \cgalParamNBegin{degree_monge}
-      \cgalParamDescription{the degree of the Monge form read from the jet}
-      \cgalParamType{an integer in [2, `degree_fitting`]}
-      \cgalParamDefault{2}
-    \cgalParamNEnd
-    \fcParamNBegin{neighbor_search}
-      \cgalParamDescription{finds the neighbours of phase 1 (see `compute_principal_curvatures()`);
-        the curves are the same with every model}
-      \cgalParamType{a model of `NeighborSearch`}
-      \cgalParamDefault{`Point_kd_tree_search()`}
-    \cgalParamNEnd
-    \fcParamNBegin{jet_fitter}
-      \cgalParamDescription{fits the jets of phase 1 (see `compute_principal_curvatures()`)}
-      \cgalParamType{a model of `JetFitter`}
-      \cgalParamDefault{`Quadric_jet_fitter()`}
-    \cgalParamNEnd
-    \cgalParamNBegin{neighbor_radius}
-      \cgalParamDescription{omega, the unit of every length of the detection and the step of phase
-        3}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`neighbor_radius_factor` times the average spacing s, times `sqrt(k / 24)`
-        when the noise raised `k` above 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighbor_radius_factor}
-      \cgalParamDescription{kappa, the default omega divided by the average spacing}
-      \cgalParamType{`double`, positive and finite}
-      \cgalParamDefault{2.5}
-    \cgalParamNEnd
-    \fcParamNBegin{ridge_threshold}
-      \cgalParamDescription{the curvature above which a point is a ridge candidate (the thesis'
-        `upper_bound`), in the inverse unit of the data; `+infinity` finds no ridges (phase 1)}
-      \cgalParamType{`double`, positive}
-      \cgalParamDefault{`0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
-    \cgalParamNEnd
-    \fcParamNBegin{valley_threshold}
-      \cgalParamDescription{the curvature below which a point is a valley candidate (the thesis'
-        `lower_bound`); `-infinity` finds no valleys}
-      \cgalParamType{`double`, negative}
-      \cgalParamDefault{`-0.5 / omega`, times `(k / 24)^(1/4)` when `k` > 24}
-    \cgalParamNEnd
-    \fcParamNBegin{neighborhood_policy}
-      \cgalParamDescription{the neighbourhood in which phase 2 measures the linearity of each
-        candidate's neighbours}
-      \cgalParamType{a model of `CorrelationNeighborhood`: `Oriented_ellipsoid_neighborhood` or
-        `Growing_sphere_neighborhood`}
-      \cgalParamDefault{`Oriented_ellipsoid_neighborhood()`}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_threshold}
-      \cgalParamDescription{sigma_min, the linearity that a candidate's neighbourhood needs for it
-        to be kept (phase 2)}
-      \cgalParamType{`double` in [0, 1]}
-      \cgalParamDefault{0.75}
-    \cgalParamNEnd
-    \fcParamNBegin{correlation_radius}
-      \cgalParamDescription{delta, the size of the neighbourhood of phase 2}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{ellipsoid_ratio}
-      \cgalParamDescription{c, the short axes of the oriented ellipsoid over its long one}
-      \cgalParamType{`double` in (0, 1]}
-      \cgalParamDefault{0.5}
-    \cgalParamNEnd
-    \fcParamNBegin{gap_cone_angle}
-      \cgalParamDescription{xi, the half-angle, in degrees, of the cone around its tangent in which
-        a curve end looks for another (phase 4)}
-      \cgalParamType{`double` in (0, 90)}
-      \cgalParamDefault{30}
-    \cgalParamNEnd
-    \fcParamNBegin{maximum_gap_length}
-      \cgalParamDescription{the longest gap that phase 4 bridges}
-      \cgalParamType{`double`, a positive finite length}
-      \cgalParamDefault{`4 omega`}
-    \cgalParamNEnd
-    \fcParamNBegin{join_t_junctions}
-      \cgalParamDescription{whether phase 4 joins an end that points at the inside of another curve
-        of its type to it (a T-junction)}
-      \cgalParamType{`bool`}
-      \cgalParamDefault{`true`}
-    \cgalParamNEnd
-    \fcParamNBegin{minimum_curve_length}
-      \cgalParamDescription{curves shorter than this that touch no other curve are dropped (phase
-        4)}
-      \cgalParamType{`double`, a non-negative finite length}
-      \cgalParamDefault{`3 omega`}
-    \cgalParamNEnd
+    \fcNamedParamsPhaseOne
+    \fcNamedParamsOmegaAndThresholds
+    \fcNamedParamNeighborhoodPolicy
+    \fcNamedParamsCorrelation
+    \fcNamedParamsChaining
     \cgalParamNBegin{callback}
       \cgalParamDescription{told the advancement, in [0, 1]; returning `false` stops the run: the
         result is then empty with `statistics.interrupted` set, and no property map is written
@@ -277,12 +200,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   stats.distinct_points = pts.size();
 
   internal::Progress progress(internal::callback_of(np));
-  auto interrupted = [&]() {
-    Feature_curve_network<GT> empty;
-    empty.statistics = stats;
-    empty.statistics.interrupted = true;
-    return empty;
-  };
+  auto interrupted = [&]() { return internal::interrupted_network<GT>(stats); };
 
   // Phase 1: neighbours, spacing, noise, jets, orientation, candidates.
   std::vector<Principal_curvatures<GT>> curvatures;
@@ -295,7 +213,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
           internal::estimation_models_of(np)))
       return interrupted();
     candidates = select_feature_candidates<ConcurrencyTag>(curvatures, parameters);
-    for (Feature_type t : candidates) stats.candidates += t != Feature_type::NONE;
+    stats.candidates = internal::count_typed(candidates);
   }
 
   // Phase 2: linearity of the candidates' neighbourhoods.
@@ -307,7 +225,7 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
                                                      internal::Correlation_settings::from(parameters), progress,
                                                      features))
       return interrupted();
-    for (Feature_type t : features) stats.feature_points += t != Feature_type::NONE;
+    stats.feature_points = internal::count_typed(features);
   }
 
   // Phase 3: growing.
@@ -326,16 +244,8 @@ detect_feature_curves(const PointRange& points, const NP& np = CGAL::parameters:
   }
   if (!progress.report(1.0)) return interrupted();
 
-  result.polylines = std::move(curves.polylines);
-  result.types = std::move(curves.types);
-  result.junctions = std::move(curves.junctions);
-  stats.gaps_bridged = curves.statistics.gaps_bridged;
-  stats.t_junctions = curves.statistics.t_junctions;
-  stats.short_curves_removed = curves.statistics.short_curves_removed;
-
-  internal::write_point_map(points, np, internal_np::principal_curvatures_map, curvatures, input.input.unique_index);
-  internal::write_point_map(points, np, internal_np::candidate_map, candidates, input.input.unique_index);
-  internal::write_point_map(points, np, internal_np::feature_point_map, features, input.input.unique_index);
+  internal::take_chained_curves(curves, result);
+  internal::write_point_maps(points, np, input.input.unique_index, curvatures, candidates, features);
   return result;
 }
 #endif // DOXYGEN_RUNNING
