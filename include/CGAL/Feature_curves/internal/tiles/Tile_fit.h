@@ -113,6 +113,43 @@ std::vector<std::uint32_t> orientation_pieces(const Graph& graph, const std::vec
   return piece;
 }
 
+// The pieces of tile t's orientation with their highest own point and
+// their number of own points.
+inline std::vector<Piece_record> highest_points(const Tile_points& tp, std::size_t t,
+                                                const std::vector<std::uint32_t>& piece, std::size_t count)
+{
+  std::vector<Piece_record> pieces(count, Piece_record{{HUGE_VAL, HUGE_VAL, -HUGE_VAL}, 0});
+  for (std::size_t i = 0; i < tp.size(); ++i) {
+    if (!tp.is_own(i, t) || piece[i] == no_piece) continue;
+    Piece_record& r = pieces[piece[i]];
+    const double z = tp.points[i].z();
+    if (r.own_points++ == 0 || z > r.highest[2])
+      r.highest[0] = tp.points[i].x(), r.highest[1] = tp.points[i].y(), r.highest[2] = z;
+  }
+  return pieces;
+}
+
+// The votes of tile t: the other tiles' points whose fits (rows of k) were
+// exact here, with their piece and normal.
+template <class Graph>
+std::vector<Vote_record> exact_votes(const Tile_points& tp, const Graph& graph, std::size_t k, std::size_t t,
+                                     const std::vector<Principal_curvatures<Kernel>>& curvatures,
+                                     const std::vector<std::uint32_t>& piece)
+{
+  std::vector<Vote_record> votes;
+  for (std::size_t i = 0; i < tp.size(); ++i) {
+    if (tp.is_own(i, t) || !curvatures[i].valid || graph.k() < k) continue;
+    if (!(distance(tp.points[i], tp.points[graph.neighbors(i)[k - 1]]) < tp.clearance[i])) continue;
+    Vote_record v;
+    v.owner = tp.owner[i];
+    v.piece = piece[i];
+    v.record = tp.record[i];
+    for (int a = 0; a < 3; ++a) v.n[a] = curvatures[i].normal[a];
+    votes.push_back(v);
+  }
+  return votes;
+}
+
 template <class ConcurrencyTag>
 void fit_tile(const Tile_run_files& run, std::size_t t)
 {
@@ -154,14 +191,7 @@ void fit_tile(const Tile_run_files& run, std::size_t t)
     const std::vector<std::uint32_t> piece = orientation_pieces(graph, curvatures, count);
 
     // Own records: normal and piece; own pieces: their highest point.
-    pieces.assign(count, Piece_record{{HUGE_VAL, HUGE_VAL, -HUGE_VAL}, 0});
-    for (std::size_t i = 0; i < tp.size(); ++i) {
-      if (!tp.is_own(i, t) || piece[i] == no_piece) continue;
-      Piece_record& r = pieces[piece[i]];
-      const double z = tp.points[i].z();
-      if (r.own_points++ == 0 || z > r.highest[2])
-        r.highest[0] = tp.points[i].x(), r.highest[1] = tp.points[i].y(), r.highest[2] = z;
-    }
+    pieces = highest_points(tp, t, piece, count);
     normals.resize(tp.own_record_point.size());
     for (std::size_t r = 0; r < normals.size(); ++r) {
       const std::uint32_t i = tp.own_record_point[r];
@@ -176,17 +206,7 @@ void fit_tile(const Tile_run_files& run, std::size_t t)
     for (std::size_t i = 0; i < tp.size(); ++i)
       if (tp.is_own(i, t) && curvatures[i].valid && std::abs(CGAL::to_double(curvatures[i].feature_curvature())) > least)
         candidates.push_back(Curvature_record::of(tp.points[i], curvatures[i], spacing[i], piece[i], -1));
-    // Votes: the other tiles' points whose fits were exact here.
-    for (std::size_t i = 0; i < tp.size(); ++i) {
-      if (tp.is_own(i, t) || !curvatures[i].valid || graph.k() < k) continue;
-      if (!(distance(tp.points[i], tp.points[graph.neighbors(i)[k - 1]]) < tp.clearance[i])) continue;
-      Vote_record v;
-      v.owner = tp.owner[i];
-      v.piece = piece[i];
-      v.record = tp.record[i];
-      for (int a = 0; a < 3; ++a) v.n[a] = curvatures[i].normal[a];
-      votes.push_back(v);
-    }
+    votes = exact_votes(tp, graph, k, t, curvatures, piece);
     break;
   }
   write_file(run.file("fit", t, "normals"), normals);

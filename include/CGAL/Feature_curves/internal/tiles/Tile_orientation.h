@@ -66,52 +66,70 @@ inline Feature_type label_candidate(const Curvature_record& r, bool flip, const 
   return k > p.ridge_threshold ? Feature_type::RIDGE : k < p.valley_threshold ? Feature_type::VALLEY : Feature_type::NONE;
 }
 
-// The flips of every tile's pieces, written as orient_t.flips; the boxes of
-// the candidates of each type once flipped (the frames of phase 2's grids),
-// the largest local scale of each type (their cells are delta times it,
-// as Candidate_set makes them) and the median local spacing as
-// candidate_boxes.bin.
-inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detection_parameters& p)
+// The pieces of every tile's orientation, numbered across the tiles: the
+// pieces of tile t are the nodes first[t] to first[t + 1] - 1.
+struct Piece_nodes
 {
-  const std::size_t tiles = run.plan.size();
-  std::vector<Fit_part> parts(tiles);
-  std::vector<std::size_t> first(tiles + 1, 0);
-  for (std::size_t t = 0; t < tiles; ++t) {
-    parts[t] = load_fit_part(run, t, false);
-    first[t + 1] = first[t] + parts[t].pieces.size();
-  }
-  const std::size_t nodes = first[tiles];
-  Orientation_summary summary;
-  summary.pieces = nodes;
-  std::vector<char> flip(nodes, 0);
+  std::vector<Fit_part> parts; // without their candidates
+  std::vector<std::size_t> first, tile_of;
 
-  if (!run.plan.has_normals) {
-    // The votes, summed per pair of pieces.
-    std::map<std::pair<std::size_t, std::size_t>, long long> weight;
-    for (std::size_t b = 0; b < tiles; ++b) {
-      std::vector<Vote_record> votes = parts[b].votes;
-      std::sort(votes.begin(), votes.end(), [](const Vote_record& x, const Vote_record& y) {
-        return std::make_pair(x.owner, x.record) < std::make_pair(y.owner, y.record);
-      });
-      std::unique_ptr<Input_file> file;
-      std::uint32_t open = no_piece;
-      for (const Vote_record& v : votes) {
-        if (v.owner != open) {
-          file = std::make_unique<Input_file>(run.file("fit", v.owner, "normals"));
-          open = v.owner;
-        }
-        Normal_record theirs;
-        file->read_at(v.record * sizeof(Normal_record), &theirs, sizeof theirs);
-        if (theirs.piece == no_piece || parts[b].pieces[v.piece].own_points == 0) continue;
-        const double dot = theirs.n[0] * v.n[0] + theirs.n[1] * v.n[1] + theirs.n[2] * v.n[2];
-        std::size_t u = first[b] + v.piece, w = first[v.owner] + theirs.piece;
-        if (u > w) std::swap(u, w);
-        weight[{u, w}] += dot >= 0 ? 1 : -1;
-        ++summary.votes;
-      }
+  explicit Piece_nodes(const Tile_run_files& run) : parts(run.plan.size()), first(run.plan.size() + 1, 0)
+  {
+    for (std::size_t t = 0; t < parts.size(); ++t) {
+      parts[t] = load_fit_part(run, t, false);
+      first[t + 1] = first[t] + parts[t].pieces.size();
     }
-    // The maximum spanning forest by |weight| (ties by the pair), with the
-    // sign of each tree edge.
+    tile_of.resize(size());
+    for (std::size_t t = 0; t < parts.size(); ++t)
+      for (std::size_t n = first[t]; n < first[t + 1]; ++n) tile_of[n] = t;
+  }
+  std::size_t size() const { return first.back(); }
+  const Piece_record& piece(std::size_t node) const { return parts[tile_of[node]].pieces[node - first[tile_of[node]]]; }
+};
+
+typedef std::map<std::pair<std::size_t, std::size_t>, long long> Vote_weights; // by pair of nodes, +1 agree, -1 opposite
+
+// The votes, summed per pair of pieces: each point that a tile fitted exactly
+// for another tile's own point, its normal against the owner's.
+inline Vote_weights summed_votes(const Tile_run_files& run, const Piece_nodes& nodes, Orientation_summary& summary)
+{
+  Vote_weights weight;
+  for (std::size_t b = 0; b < nodes.parts.size(); ++b) {
+    std::vector<Vote_record> votes = nodes.parts[b].votes;
+    // By owner and record, so that each owner's normals file is opened once and read in order.
+    std::sort(votes.begin(), votes.end(), [](const Vote_record& x, const Vote_record& y) {
+      return std::make_pair(x.owner, x.record) < std::make_pair(y.owner, y.record);
+    });
+    std::unique_ptr<Input_file> file;
+    std::uint32_t open = no_piece;
+    for (const Vote_record& v : votes) {
+      if (v.owner != open) {
+        file = std::make_unique<Input_file>(run.file("fit", v.owner, "normals"));
+        open = v.owner;
+      }
+      Normal_record theirs;
+      file->read_at(v.record * sizeof(Normal_record), &theirs, sizeof theirs);
+      if (theirs.piece == no_piece || nodes.parts[b].pieces[v.piece].own_points == 0) continue;
+      const double dot = theirs.n[0] * v.n[0] + theirs.n[1] * v.n[1] + theirs.n[2] * v.n[2];
+      std::size_t u = nodes.first[b] + v.piece, w = nodes.first[v.owner] + theirs.piece;
+      if (u > w) std::swap(u, w);
+      weight[{u, w}] += dot >= 0 ? 1 : -1;
+      ++summary.votes;
+    }
+  }
+  return weight;
+}
+
+// The maximum spanning forest of the pieces by |weight| (ties by the pair),
+// each tree edge with whether its two pieces are opposite; `root[n]` the
+// root of n's tree (its smallest node).
+struct Piece_forest
+{
+  std::vector<std::vector<std::pair<std::size_t, bool>>> tree; // (neighbour, opposite)
+  std::vector<std::size_t> root;
+
+  Piece_forest(const Vote_weights& weight, std::size_t nodes) : tree(nodes), root(nodes)
+  {
     std::vector<std::tuple<long long, std::size_t, std::size_t>> edges;
     for (const auto& e : weight)
       if (e.second != 0) edges.emplace_back(e.second, e.first.first, e.first.second);
@@ -120,79 +138,79 @@ inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detecti
       if (ax != ay) return ax > ay;
       return std::make_pair(std::get<1>(x), std::get<2>(x)) < std::make_pair(std::get<1>(y), std::get<2>(y));
     });
-    std::vector<std::size_t> parent(nodes);
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto find = [&](std::size_t i) {
-      while (parent[i] != i) i = parent[i] = parent[parent[i]];
-      return i;
-    };
-    std::vector<std::vector<std::pair<std::size_t, bool>>> tree(nodes); // (neighbour, opposite)
+    std::iota(root.begin(), root.end(), std::size_t(0));
     for (const auto& [w, u, v] : edges) {
       const std::size_t a = find(u), b = find(v);
       if (a == b) continue;
-      parent[std::max(a, b)] = std::min(a, b);
+      root[std::max(a, b)] = std::min(a, b);
       tree[u].emplace_back(v, w < 0);
       tree[v].emplace_back(u, w < 0);
     }
-    // Each tree from its highest point: largest z, then first in the cloud's order.
-    const Global_order order(run.plan.bounds);
-    auto point_of = [&](std::size_t node, std::size_t t) { return parts[t].pieces[node - first[t]].highest; };
-    std::vector<std::size_t> tile_of(nodes);
-    for (std::size_t t = 0; t < tiles; ++t)
-      for (std::size_t n = first[t]; n < first[t + 1]; ++n) tile_of[n] = t;
-    auto higher = [&](std::size_t a, std::size_t b) {
-      const double* pa = point_of(a, tile_of[a]);
-      const double* pb = point_of(b, tile_of[b]);
-      if (pa[2] != pb[2]) return pa[2] > pb[2];
-      const std::uint64_t ka = order.key(pa), kb = order.key(pb);
-      if (ka != kb) return ka < kb;
-      return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
-    };
-    std::vector<std::size_t> root(nodes, std::size_t(-1));
-    for (std::size_t n = 0; n < nodes; ++n) {
-      if (parts[tile_of[n]].pieces[n - first[tile_of[n]]].own_points == 0) continue;
-      std::size_t& r = root[find(n)];
-      if (r == std::size_t(-1) || higher(n, r)) r = n;
-    }
-    std::vector<char> seen(nodes, 0);
-    for (std::size_t n = 0; n < nodes; ++n) {
-      const std::size_t start = root[n];
-      if (find(n) != n || start == std::size_t(-1)) continue;
-      std::queue<std::size_t> queue;
-      queue.push(start);
-      seen[start] = 1;
-      while (!queue.empty()) {
-        const std::size_t u = queue.front();
-        queue.pop();
-        for (const auto& [v, opposite] : tree[u]) {
-          if (seen[v]) continue;
-          seen[v] = 1;
-          flip[v] = char(flip[u] ^ char(opposite));
-          queue.push(v);
-        }
+  }
+  // Union-find by index, path halving.
+  std::size_t find(std::size_t i)
+  {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  }
+};
+
+// One flip per piece: each tree of the forest keeps the sign of the piece
+// holding its highest point (largest z, then first in the cloud's order),
+// as the whole cloud's spanning tree starts there facing +z, and the others
+// follow along the tree's edges.
+inline std::vector<char> flips_from_highest(const Tile_run_files& run, const Piece_nodes& nodes, Piece_forest& forest)
+{
+  const std::size_t n_nodes = nodes.size();
+  const Global_order order(run.plan.bounds);
+  auto higher = [&](std::size_t a, std::size_t b) {
+    const double* pa = nodes.piece(a).highest;
+    const double* pb = nodes.piece(b).highest;
+    if (pa[2] != pb[2]) return pa[2] > pb[2];
+    const std::uint64_t ka = order.key(pa), kb = order.key(pb);
+    if (ka != kb) return ka < kb;
+    return std::lexicographical_compare(pa, pa + 3, pb, pb + 3);
+  };
+  std::vector<std::size_t> start(n_nodes, std::size_t(-1)); // by tree root: its highest piece
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    if (nodes.piece(n).own_points == 0) continue;
+    std::size_t& r = start[forest.find(n)];
+    if (r == std::size_t(-1) || higher(n, r)) r = n;
+  }
+  std::vector<char> flip(n_nodes, 0), seen(n_nodes, 0);
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    if (forest.find(n) != n || start[n] == std::size_t(-1)) continue;
+    std::queue<std::size_t> queue;
+    queue.push(start[n]);
+    seen[start[n]] = 1;
+    while (!queue.empty()) {
+      const std::size_t u = queue.front();
+      queue.pop();
+      for (const auto& [v, opposite] : forest.tree[u]) {
+        if (seen[v]) continue;
+        seen[v] = 1;
+        flip[v] = char(flip[u] ^ char(opposite));
+        queue.push(v);
       }
     }
-    for (const auto& [pair, w] : weight) {
-      const bool opposite = flip[pair.first] != flip[pair.second];
-      summary.votes_against += std::uint64_t(opposite ? std::max(0LL, w) : std::max(0LL, -w));
-    }
   }
-  for (std::size_t t = 0; t < tiles; ++t) {
-    const std::vector<std::uint8_t> flips(flip.begin() + std::ptrdiff_t(first[t]), flip.begin() + std::ptrdiff_t(first[t + 1]));
-    for (std::uint8_t f : flips) summary.flipped += f;
-    write_file(run.file("orient", t, "flips"), flips);
-  }
+  return flip;
+}
 
-  // The boxes and largest scales of the candidates of each type, once flipped.
-  const double typical = typical_spacing(run, p);
+// The boxes, counts and largest scales of the candidates of each type, once
+// flipped, with the median local spacing `typical` and `summary`, as
+// candidate_boxes.bin.
+inline void save_candidate_boxes(const Tile_run_files& run, const Detection_parameters& p, const Piece_nodes& nodes,
+                                 const std::vector<char>& flip, double typical, const Orientation_summary& summary)
+{
   Box boxes[2];
   std::uint64_t counts[2] = {0, 0};
   double largest_scale[2] = {1, 1};
-  for (std::size_t t = 0; t < tiles; ++t) {
+  for (std::size_t t = 0; t < nodes.parts.size(); ++t) {
     const Fit_part part = load_fit_part(run, t, true);
     for (const Curvature_record& r : part.candidates) {
       Principal_curvatures<Kernel> c;
-      const Feature_type label = label_candidate(r, flip[first[t] + r.piece] != 0, p, typical, c);
+      const Feature_type label = label_candidate(r, flip[nodes.first[t] + r.piece] != 0, p, typical, c);
       if (label == Feature_type::NONE) continue;
       const int type = label == Feature_type::RIDGE ? 0 : 1;
       boxes[type].add(r.p);
@@ -212,6 +230,35 @@ inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detecti
                                      double(summary.votes_against)};
   saved.insert(saved.end(), stats.begin(), stats.end());
   write_file(run.file("candidate_boxes.bin"), saved);
+}
+
+// The orientation step: the flips of every tile's pieces, written as
+// orient_t.flips (none with the user's normals), then the candidates'
+// boxes, the largest local scale of each type (phase 2's grid cells are
+// delta times it, as Candidate_set makes them) and the median local
+// spacing as candidate_boxes.bin.
+inline Orientation_summary orient_tiles(const Tile_run_files& run, const Detection_parameters& p)
+{
+  const Piece_nodes nodes(run);
+  Orientation_summary summary;
+  summary.pieces = nodes.size();
+  std::vector<char> flip(nodes.size(), 0);
+  if (!run.plan.has_normals) {
+    const Vote_weights weight = summed_votes(run, nodes, summary);
+    Piece_forest forest(weight, nodes.size());
+    flip = flips_from_highest(run, nodes, forest);
+    for (const auto& [pair, w] : weight) {
+      const bool opposite = flip[pair.first] != flip[pair.second];
+      summary.votes_against += std::uint64_t(opposite ? std::max(0LL, w) : std::max(0LL, -w));
+    }
+  }
+  for (std::size_t t = 0; t < nodes.parts.size(); ++t) {
+    const std::vector<std::uint8_t> flips(flip.begin() + std::ptrdiff_t(nodes.first[t]),
+                                          flip.begin() + std::ptrdiff_t(nodes.first[t + 1]));
+    for (std::uint8_t f : flips) summary.flipped += f;
+    write_file(run.file("orient", t, "flips"), flips);
+  }
+  save_candidate_boxes(run, p, nodes, flip, typical_spacing(run, p), summary);
   return summary;
 }
 

@@ -140,6 +140,44 @@ struct Scale_part
   std::vector<double> residuals;
 };
 
+// The `k` nearest points of loaded point i, itself first, into `row`.
+inline void nearest_row(const Point_kd_tree& tree, const std::vector<Point_3>& points, std::uint32_t i, std::size_t k,
+                        std::vector<std::uint32_t>& row)
+{
+  thread_local std::vector<Point_kd_tree::Neighbor> best;
+  thread_local std::vector<std::uint32_t> found;
+  const Point_3& q = points[i];
+  tree.nearest({q.x(), q.y(), q.z()}, k, best, found);
+  row.clear();
+  row.push_back(i);
+  for (std::size_t j = 0; j < found.size() && row.size() < k; ++j)
+    if (found[j] != i) row.push_back(found[j]);
+}
+
+// The noise residuals at the samples (own point s * step has row
+// sample_rows[s]), as estimate_noise() measures them: the RMS residual of a
+// degree-2 fit to the row kept on the point's sheet, scaled for its six
+// coefficients.
+inline std::vector<double> noise_residuals(const Tile_points& tp, const std::vector<std::uint32_t>& own,
+                                           const std::vector<std::vector<std::uint32_t>>& sample_rows,
+                                           std::uint64_t step)
+{
+  std::vector<double> residuals;
+  const Same_side_rows<Kernel> same_side(tp.points, tp.normals.empty() ? nullptr : &tp.normals);
+  const Fit_settings quadric;
+  for (std::size_t s = 0; s < sample_rows.size(); ++s) {
+    std::vector<std::uint32_t> scratch;
+    std::size_t kept = sample_rows[s].size();
+    const std::uint32_t i = own[s * step];
+    const std::uint32_t* row = same_side(i, sample_rows[s].data(), kept, scratch);
+    if (kept <= 6) continue;
+    double residual = -1;
+    fit_jet_at<Kernel>(row, tp.points, kept, quadric, &residual);
+    if (residual >= 0) residuals.push_back(residual * std::sqrt(double(kept) / double(kept - 6)));
+  }
+  return residuals;
+}
+
 template <class ConcurrencyTag>
 void scale_tile(const Tile_run_files& run, std::size_t t)
 {
@@ -169,14 +207,7 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
     std::vector<double> terms(own.size(), 0), radius(own.size(), 0);
     const std::size_t count = spacing_k - 1;
     auto row_of = [&](std::uint32_t i, std::size_t k, std::vector<std::uint32_t>& row) {
-      thread_local std::vector<Point_kd_tree::Neighbor> best;
-      thread_local std::vector<std::uint32_t> found;
-      const Point_3& q = tp.points[i];
-      tree.nearest({q.x(), q.y(), q.z()}, k, best, found);
-      row.clear();
-      row.push_back(i);
-      for (std::size_t j = 0; j < found.size() && row.size() < k; ++j)
-        if (found[j] != i) row.push_back(found[j]);
+      nearest_row(tree, tp.points, i, k, row);
     };
     for_each_block<ConcurrencyTag>(own.size(), 1024, [&](std::size_t begin, std::size_t end) {
       std::vector<std::uint32_t> row;
@@ -211,18 +242,7 @@ void scale_tile(const Tile_run_files& run, std::size_t t)
     Exact_sum spacing;
     for (double term : terms) spacing.add(term);
     part.spacing_partials = spacing.partials();
-    const Same_side_rows<Kernel> same_side(tp.points, tp.normals.empty() ? nullptr : &tp.normals);
-    const Fit_settings quadric;
-    for (std::size_t s = 0; s < sample_rows.size(); ++s) {
-      std::vector<std::uint32_t> scratch;
-      std::size_t kept = noise_k;
-      const std::uint32_t i = own[s * settings.sample_step];
-      const std::uint32_t* row = same_side(i, sample_rows[s].data(), kept, scratch);
-      if (kept <= 6) continue;
-      double residual = -1;
-      fit_jet_at<Kernel>(row, tp.points, kept, quadric, &residual);
-      if (residual >= 0) part.residuals.push_back(residual * std::sqrt(double(kept) / double(kept - 6)));
-    }
+    part.residuals = noise_residuals(tp, own, sample_rows, settings.sample_step);
     break;
   }
   Output_file out(run.file("scale", t, "bin"));
