@@ -4,6 +4,7 @@
 #ifndef CGAL_FEATURE_CURVES_FIT_PARAMETRIC_CURVES_H
 #define CGAL_FEATURE_CURVES_FIT_PARAMETRIC_CURVES_H
 
+#include <CGAL/Feature_curves/Feature_curve_graph.h>
 #include <CGAL/Feature_curves/Feature_curve_network.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
 #include <CGAL/Feature_curves/Parametric_curve_network.h>
@@ -190,7 +191,11 @@ fit_parametric_curves(const Feature_curve_network<GeomTraits>& curves, double av
   const Fitting_settings settings = fitting_settings(np, average_spacing);
   if (curves.types.size() != curves.polylines.size())
     throw Invalid_input_error("fit_parametric_curves: one type per polyline is needed");
-  const Fitted_network fitted = fit_network(eigen_polylines(curves), settings);
+  const std::vector<std::vector<V3>> polylines = eigen_polylines(curves);
+  const Feature_curve_graph graph = make_feature_curve_graph(curves);
+  std::vector<V3> graph_junctions;
+  for (const auto& j : curves.junctions) graph_junctions.push_back(to_eigen(j));
+  const Fitted_network fitted = fit_network(polylines, graph, graph_junctions, settings);
 
   Parametric_curve_network<GeomTraits> result;
   result.average_spacing = average_spacing;

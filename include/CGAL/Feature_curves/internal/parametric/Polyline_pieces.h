@@ -28,6 +28,7 @@ struct Break
   bool corner = false;    // a corner found along the polyline, which a merge may remove
   bool fixed = false;     // a junction, where the ends of the segments will move (all but free ends)
   bool smooth = false;    // a split where the curvature changes: the segments meet tangentially
+  std::size_t junction = none; // the junction of the network there, or `none` (a junction the fit adds)
 };
 
 // The breaks of a polyline in order along it (cyclically on a closed loop).
