@@ -8,11 +8,14 @@
 // curvature changes; junctions stay junctions (bitwise identical end points),
 // a line whose junctions are off it follows its vertices, and so does a
 // crease that bows between its junctions; a closed square
-// opens at its corners; the cube of
+// opens at its corners; the junctions of the curve graph are the first
+// junctions of the fit, with the graph's ids (a T-junction and a closing
+// point listed by hand, the cube and fandisk as detected); the cube of
 // detect_feature_curves() gives 12 lines meeting in 8 corners; fandisk's
 // straight and circular creases are typed as lines and arcs; sampling back;
 // the named parameters are read; bad input is refused.
 #include <CGAL/Feature_curves/fit_parametric_curves.h>
+#include <CGAL/Feature_curves/Feature_curve_graph.h>
 #include <CGAL/Feature_curves/detect_feature_curves.h>
 
 #include "feature_shapes.h"
@@ -180,6 +183,52 @@ bool bitwise_equal(const Point_3& a, const Point_3& b)
 Parametric_network fit(const std::vector<Polyline>& polylines)
 {
   return FC::fit_parametric_curves(make_network(polylines), s);
+}
+
+// The junctions of the graph of `curves` (make_feature_curve_graph()) are the
+// first junctions of its fit `net`, with the same ids: the segment end at a
+// polyline's end that the graph puts at junction j (the source of the
+// polyline's first segment, the target of its last) is at junction j of the
+// fit, the identical point; a segment end inside a polyline is at a junction
+// of the graph only where the graph has the polyline pass through it (never
+// on a detected network), else, like a polyline end at no junction of the
+// graph, it is a free end or at a junction of the fit's own (a corner, a
+// closed loop's opening); and junction j has the degree that the graph gives
+// it.  Returns the number of segment ends checked at the graph's junctions.
+std::size_t expect_the_graph_junctions(const Network& curves, const Parametric_network& net)
+{
+  const FC::Feature_curve_graph graph = FC::make_feature_curve_graph(curves);
+  const std::size_t n = graph.junctions.size();
+  EXPECT_GE(net.junctions.size(), n);
+  if (net.junctions.size() < n) return 0;
+  auto passes_through = [&](std::size_t polyline, std::size_t j) {
+    for (const FC::Junction_incidence& i : graph.junctions[j].curves)
+      if (i.curve == polyline && i.kind == FC::Junction_incidence_kind::THROUGH) return true;
+    return false;
+  };
+  std::size_t checked = 0;
+  auto expect_end = [&](const Parametric_segment& seg, bool target, FC::Feature_curve_graph::Junction_id j) {
+    const std::size_t id = target ? seg.target_junction : seg.source_junction;
+    const Point_3& end = target ? seg.target : seg.source;
+    SCOPED_TRACE(testing::Message() << "polyline " << seg.polyline << (target ? ", target" : ", source"));
+    if (!j && id < n && passes_through(seg.polyline, id)) j = id; // inside the polyline
+    if (!j) {
+      EXPECT_TRUE(id == Parametric_segment::no_junction || id >= n) << "at junction " << id << " of the graph";
+      return;
+    }
+    EXPECT_EQ(id, *j);
+    if (id < net.junctions.size()) EXPECT_TRUE(bitwise_equal(end, net.junctions[id]));
+    ++checked;
+  };
+  for (std::size_t i = 0; i < net.size(); ++i) {
+    const Parametric_segment& seg = net.segments[i];
+    const bool first = i == 0 || net.segments[i - 1].polyline != seg.polyline;
+    const bool last = i + 1 == net.size() || net.segments[i + 1].polyline != seg.polyline;
+    expect_end(seg, false, first ? graph.curve_ends[seg.polyline][0] : std::nullopt);
+    expect_end(seg, true, last ? graph.curve_ends[seg.polyline][1] : std::nullopt);
+  }
+  for (std::size_t j = 0; j < n; ++j) EXPECT_EQ(net.degree(j), graph.junctions[j].degree) << "junction " << j;
+  return checked;
 }
 
 void print_segment(const char* name, const Parametric_segment& seg)
@@ -1056,6 +1105,55 @@ TEST(FitParametricCurvesJunctions, JunctionVertexOffTheCreaseDoesNotTiltItsArc)
   EXPECT_LT(worst, 1.5 * s);
 }
 
+// A network that lists a T-junction and a closing point, whose junctions the
+// polyline ends alone do not give: a noisy crease 3 long along x that passes
+// through the origin, a crease 1.5 long that ends there along y, and a noisy
+// circle of radius 0.5 (about 63 s around) far from them whose closing
+// vertex is listed.  The graph's junction 0 (the T) is junction 0 of the
+// fit: the crease is split there into two lines, the stem's end is there,
+// degree 3, every end bitwise at its point; junction 1 (the closing point)
+// is junction 1: the circle, which alone would be a full circle, opens
+// there, its first segment leaving and its last arriving (degree 2).
+TEST(FitParametricCurvesJunctions, JunctionsOfTheGraphComeFirstWithItsIds)
+{
+  Polyline crease = noisy_inside(straight_polyline(Point_3(-1.5, 0, 0), Point_3(1.5, 0, 0), s), 70);
+  const Point_3 origin(0, 0, 0);
+  crease[30] = origin; // the vertex at the T, half way
+  const Polyline stem = noisy_inside(straight_polyline(origin, Point_3(0, 1.5, 0), s), 71);
+  const Frame f{Vector_3(1, 0, 0), Vector_3(0, 1, 0), Vector_3(0, 0, 1)};
+  Polyline circle = noisy(arc_polyline(Point_3(0, 0, 3), 0.5, f, 0, 2 * pi), 72);
+  circle.back() = circle.front();
+  Network input = make_network({crease, stem, circle});
+  input.junctions = {origin, circle.front()};
+  const FC::Feature_curve_graph graph = FC::make_feature_curve_graph(input);
+  ASSERT_EQ(graph.junctions[0].kind, FC::Junction_kind::T_JUNCTION);
+  ASSERT_EQ(graph.junctions[1].kind, FC::Junction_kind::CLOSING_POINT);
+
+  const Parametric_network net = FC::fit_parametric_curves(input, s);
+  EXPECT_EQ(expect_the_graph_junctions(input, net), 5u); // the crease's two, the stem's front, the circle's two
+  ASSERT_GE(net.junctions.size(), 2u);
+  EXPECT_EQ(net.degree(0), 3u);
+  EXPECT_EQ(net.degree(1), 2u);
+  std::size_t crease_segments = 0;
+  for (const Parametric_segment& seg : net.segments) {
+    if (seg.polyline != 0) continue;
+    ++crease_segments;
+    EXPECT_EQ(seg.type, Curve_type::LINE);
+  }
+  ASSERT_EQ(crease_segments, 2u);
+  EXPECT_EQ(net.segments[0].target_junction, 0u);
+  EXPECT_EQ(net.segments[1].source_junction, 0u);
+  EXPECT_TRUE(bitwise_equal(net.segments[0].target, net.junctions[0]));
+  EXPECT_TRUE(bitwise_equal(net.segments[1].source, net.junctions[0]));
+  EXPECT_LT(distance(net.junctions[0], origin), 0.5 * s);
+  // Without the listed closing point the circle is one full circle.
+  input.junctions = {origin};
+  const Parametric_network unlisted = FC::fit_parametric_curves(input, s);
+  EXPECT_EQ(unlisted.segments.back().type, Curve_type::CIRCULAR_ARC);
+  EXPECT_TRUE(unlisted.segments.back().is_closed());
+  EXPECT_EQ(unlisted.segments.back().source_junction, Parametric_segment::no_junction);
+}
+
 // A closed noisy square of side 1.5 (30 s): four lines, four junctions of
 // degree 2 at the corners (within 0.5 s), bitwise shared.
 TEST(FitParametricCurvesCorners, ClosedSquareOpensAtItsFourCorners)
@@ -1199,6 +1297,8 @@ TEST(FitParametricCurvesCube, TwelveLinesMeetInEightCorners)
     EXPECT_TRUE(bitwise_equal(seg.target, net.junctions[seg.target_junction]));
   }
   // Sampled back: 12 polylines meeting at the 8 junctions.
+  // The 8 junctions of the detected curves' graph are the fit's, with their ids.
+  EXPECT_EQ(expect_the_graph_junctions(curves, net), 24u);
   const Network sampled = net.sample(spacing);
   EXPECT_EQ(sampled.polylines.size(), 12u);
   EXPECT_EQ(sampled.junctions.size(), 8u);
@@ -1248,6 +1348,10 @@ TEST(FitParametricCurvesFandisk, StraightAndCircularCreasesAreTypedAsSuch)
   const Network curves = FC::detect_feature_curves(shape.points);
   const double spacing = curves.statistics.parameters.average_spacing;
   const Parametric_network net = FC::fit_parametric_curves(curves, spacing);
+  // The junctions of the detected curves' graph are the fit's, with their ids
+  // (each of degree 3 at least: 3 ends checked per junction at least).
+  ASSERT_GE(curves.junctions.size(), 10u);
+  EXPECT_GE(expect_the_graph_junctions(curves, net), 3 * curves.junctions.size());
 
   // Samples nearer to an ignored facet edge than to a crease, within 4 s of it, do not vote.
   std::vector<FE::Polyline> truth_polylines;
