@@ -289,7 +289,10 @@ def chain_polylines(network, **parameters):
 
 def fit_parametric(network, *, average_spacing=None, **parameters):
     """Fits lines, circular arcs and cubic B-splines to the curves of
-    `network`, keeping its junctions (CGAL::Feature_curves::fit_parametric_curves()).
+    `network`, keeping its junctions (CGAL::Feature_curves::fit_parametric_curves()):
+    the first junctions of the result are those of ``network.graph()``, in its
+    order, so that a segment end at junction j < len(network.junctions) is the
+    end of a curve that the graph puts at junction j.
 
     Parameters
     ----------
@@ -309,7 +312,8 @@ def fit_parametric(network, *, average_spacing=None, **parameters):
         if not average_spacing:
             raise ValueError("fit_parametric: the network has no average spacing of its detection; "
                              "pass average_spacing=")
-    core = _core.fit_parametric(network.polylines, network.types, float(average_spacing), parameters)
+    core = _core.fit_parametric(network.polylines, network.types, network.junctions, float(average_spacing),
+                                parameters)
     return ParametricNetwork(core)
 
 

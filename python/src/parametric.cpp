@@ -43,11 +43,12 @@ py::array_t<double> rows_per_segment(const Parametric_network& n, F&& value)
 
 long long junction_index(std::size_t j) { return j == Segment::no_junction ? -1 : (long long)(j); }
 
-Parametric_network fit_parametric(const py::object& polylines, const py::object& types, double average_spacing,
-                                  const py::dict& kwargs)
+Parametric_network fit_parametric(const py::object& polylines, const py::object& types, const py::object& junctions,
+                                  double average_spacing, const py::dict& kwargs)
 {
   const Parameters p = read_parameters(kwargs, FIT, "fit_parametric");
-  const Network network = network_from_python(polylines, types, py::none());
+  // With its junctions: the fit's first junctions are those of its graph, with the same ids.
+  const Network network = network_from_python(polylines, types, junctions);
   py::gil_scoped_release release;
   return fc::fit_parametric_curves(network, average_spacing, make_named_parameters(p, {}));
 }
@@ -56,8 +57,8 @@ Parametric_network fit_parametric(const py::object& polylines, const py::object&
 
 void bind_parametric(py::module_& m)
 {
-  m.def("fit_parametric", &fit_parametric, py::arg("polylines"), py::arg("types"), py::arg("average_spacing"),
-        py::arg("parameters"));
+  m.def("fit_parametric", &fit_parametric, py::arg("polylines"), py::arg("types"), py::arg("junctions"),
+        py::arg("average_spacing"), py::arg("parameters"));
   py::class_<Parametric_network>(m, "ParametricNetwork", "The C++ result of fit_parametric_curves().")
     .def("__len__", &Parametric_network::size)
     .def_property_readonly("types", [](const Parametric_network& n) {
