@@ -19,10 +19,12 @@ namespace Feature_curves {
 /*!
   \ingroup PkgFeatureCurvesParametric
   The result of `fit_parametric_curves()`: parametric segments and the
-  junctions where they meet.  A junction is a point where two or more segment
-  ends meet: where polylines of the input shared an end point, and where a
-  polyline was split at a corner (or a closed loop opened to be fitted).
-  Every segment end at junction `j` is the identical point `junctions[j]`.
+  junctions where they meet.  A junction is a point where segment ends meet:
+  first the junctions of the input's graph (`make_feature_curve_graph()`),
+  with the same indices; then points where polylines of the input shared an
+  end point that the input lists at no junction; then where a polyline was
+  split at a corner (or a closed loop opened to be fitted).  Every segment
+  end at junction `j` is the identical point `junctions[j]`.
 
   \tparam GeomTraits a CGAL kernel, that of the points of the curves
 */

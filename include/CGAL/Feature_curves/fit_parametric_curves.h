@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // fit_parametric_curves(): lines, circular arcs and cubic B-splines fitted to
-// the polylines of a curve network, junctions kept.
+// the polylines of a curve network, the junctions of its graph kept.
 #ifndef CGAL_FEATURE_CURVES_FIT_PARAMETRIC_CURVES_H
 #define CGAL_FEATURE_CURVES_FIT_PARAMETRIC_CURVES_H
 
@@ -138,16 +138,36 @@ Parametric_segment<GeomTraits> to_segment(const Fitted_segment& f, Feature_type 
   B-spline that lies within the tolerance of its vertices both ways, by
   robust least squares; a piece that only a B-spline fits is split into
   lines and arcs where its curvature changes, when each part then fits.  The
-  polylines' common end points, the corners and those splits are the
-  junctions: each is placed at the meeting point of its segments, and their
-  ends are moved there, so that segments that met still meet, at one
+  junctions of the network, the corners and those splits are the junctions
+  of the result: each is placed at the meeting point of its segments, and
+  their ends are moved there, so that segments that met still meet, at one
   identical point.  \ref FeatureCurvesParametric "Parametric curves"
   describes the method and its rules.
+
+  The topology of the network is that of its graph,
+  `make_feature_curve_graph(curves)`, and the junctions of the result are
+  numbered in this order:
+  - first the graph's junctions, in its order: junction `j` of the result,
+    for `j` below `curves.junctions.size()`, is junction `j` of the graph,
+    re-placed.  A segment end at such a junction `j` is the end of a polyline
+    that the graph puts at `j` (the source of its first segment, the target
+    of its last, both for a closed polyline closing there) or the point where
+    the graph has a polyline pass through `j` (the polyline is split there);
+    every such end of the graph has one, so that
+    `Parametric_curve_network::degree(j)` is the graph's degree of `j`.  No
+    other segment end is at one of these junctions;
+  - then the points where two or more polyline ends that the graph puts at
+    no junction are the identical point (a closed polyline's two ends count
+    once), in the order of the polylines: the junctions of a network that
+    does not list them, made by hand;
+  - then the corners and splits, along each polyline in the order of the
+    polylines.
 
   \tparam GeomTraits the kernel of the network's points
   \tparam NamedParameters a sequence of named parameters of `CGAL::Feature_curves::parameters`
   \param curves the curve network, for example the result of `detect_feature_curves()`;
-         every polyline needs two distinct vertices and one type
+         every polyline needs two distinct vertices and one type; its `junctions`
+         are those of its graph
   \param average_spacing the average spacing of the points the curves were
          detected on (`curves.statistics.parameters.average_spacing` after
          `detect_feature_curves()`), the unit of the tolerance
@@ -176,8 +196,9 @@ Parametric_segment<GeomTraits> to_segment(const Fitted_segment& f, Feature_type 
   exceed the tolerance where moving its ends to the junctions bent it, or
   when no B-spline with up to `maximum_control_points` control points fits.
   \throws Invalid_input_error when `average_spacing` or a parameter is out of
-  range, when the numbers of polylines and of types differ, or when a polyline
-  has fewer than two distinct vertices or a non-finite coordinate.
+  range, when the numbers of polylines and of types differ, when a polyline
+  has fewer than two distinct vertices or a non-finite coordinate, or when
+  `make_feature_curve_graph()` refuses the junctions of `curves`.
 */
 // The declaration that the manual's page quotes, between these markers.
 // [Signature]
