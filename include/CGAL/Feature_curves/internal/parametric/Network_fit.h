@@ -49,6 +49,9 @@ inline std::vector<std::vector<V3>> without_repeated_vertices(const std::vector<
   return polylines;
 }
 
+// Whether break a comes before break b along an open polyline.
+inline bool earlier_vertex(const Break& a, const Break& b) { return a.vertex < b.vertex; }
+
 // The junctions of a network as its polylines are fitted.  The first are
 // those of the network's graph (make_feature_curve_graph()), in its order and
 // at its points: a polyline end, or a vertex that a polyline passes through,
@@ -110,7 +113,7 @@ private:
         breaks.push_back(Break{v, false, true, false, j});
       }
     for (Breaks& breaks : passing_)
-      std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.vertex < b.vertex; });
+      std::sort(breaks.begin(), breaks.end(), earlier_vertex);
   }
 
   // A junction for each point where two or more ends that the graph puts at
@@ -160,7 +163,7 @@ inline Breaks passing_and_corners(const Breaks& passing, const std::vector<std::
     const auto at = [corner](const Break& b) { return b.vertex == corner; };
     if (std::none_of(passing.begin(), passing.end(), at)) breaks.push_back(Break{corner, true, true, false});
   }
-  std::sort(breaks.begin(), breaks.end(), [](const Break& a, const Break& b) { return a.vertex < b.vertex; });
+  std::sort(breaks.begin(), breaks.end(), earlier_vertex);
   return breaks;
 }
 
