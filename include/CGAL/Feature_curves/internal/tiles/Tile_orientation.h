@@ -17,6 +17,7 @@
 #include <CGAL/Feature_curves/internal/Local_scale.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_fit.h>
 #include <CGAL/Feature_curves/internal/tiles/Tile_records.h>
+#include <CGAL/Feature_curves/internal/tiles/Value_of_rank.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -37,20 +38,26 @@ struct Orientation_summary
   std::uint64_t pieces = 0, flipped = 0, votes = 0, votes_against = 0;
 };
 
-// The median local spacing of the cloud, over the own points of every tile
-// (0 without the local scale).
+// The median local spacing of the cloud over the own points of every tile
+// (0 without the local scale): the value median_of() gives on them all.
 inline double typical_spacing(const Tile_run_files& run, const Detection_parameters& p)
 {
   if (!p.local_scale) return 0;
-  std::vector<double> all;
-  std::uint64_t points = 0;
-  for (std::uint64_t c : run.plan.counts) points += c;
-  all.reserve(std::size_t(points));
-  for (std::size_t t = 0; t < run.plan.size(); ++t) {
-    const std::vector<double> own = read_file<double>(run.file("fit", t, "spacings"));
-    all.insert(all.end(), own.begin(), own.end());
-  }
-  return all.empty() ? 0 : median_of(all);
+  std::uint64_t n = 0;
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (std::size_t t = 0; t < run.plan.size(); ++t)
+    for (double v : read_file<double>(run.file("fit", t, "spacings"))) {
+      ++n;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  if (n == 0) return 0;
+  return value_of_rank(
+    [&](auto&& f) {
+      for (std::size_t t = 0; t < run.plan.size(); ++t)
+        for (double v : read_file<double>(run.file("fit", t, "spacings"))) f(v);
+    },
+    n / 2, lo, hi);
 }
 
 // The curvatures of candidate `r` flipped by `flip` and at its local scale
