@@ -49,8 +49,10 @@ struct Tiling_options
   /// Points sampled to place the cuts.
   std::size_t sample_size = std::size_t(1) << 20;
   /// The target by default: phase 1 of a tile of that many points and its
-  /// halo takes about 2 GB.
-  static constexpr std::uint64_t default_tile_points = 4000000;
+  /// halo takes about 0.3 GB, and smaller tiles than the 4M points tried
+  /// first cost less time too (their working set stays in cache; measured in
+  /// `benchmark/Feature_curves/results/tiles_results.md`).
+  static constexpr std::uint64_t default_tile_points = 1000000;
 };
 
 /// \ingroup PkgFeatureCurvesTiles

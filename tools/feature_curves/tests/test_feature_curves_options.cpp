@@ -735,7 +735,7 @@ TEST(ToolOptions, HelpListsEveryToolOption)
                              "default: detected", "default: 30,20 and 210,20", "--parametric FILE",
                              "--parametric-polylines FILE", "--parametric-types FILE", "--fitting-tolerance S",
                              "--corner-angle DEG", "--tiles auto", "--tile-points N", "--tile-dir DIR",
-                             "--keep-tiles", "--tile-step STEP", "--tile T", "default: 4000000",
+                             "--keep-tiles", "--tile-step STEP", "--tile T", "default: 1000000",
                              "default: 2; fitting_tolerance", "default: 45; corner_angle"})
     EXPECT_NE(flat.find(option), std::string::npos) << option;
   EXPECT_NE(help.find("\n  130  interrupted"), std::string::npos);
