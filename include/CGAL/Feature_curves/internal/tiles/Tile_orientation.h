@@ -96,6 +96,33 @@ struct Piece_nodes
 
 typedef std::map<std::pair<std::size_t, std::size_t>, long long> Vote_weights; // by pair of nodes, +1 agree, -1 opposite
 
+// The normals file of a tile, read in windows of records: the votes come
+// sorted by record, and a read per vote would cost a system call each
+// (millions at 10^8 points).
+class Normal_window
+{
+public:
+  explicit Normal_window(const std::string& path) : m_file(path), m_records(m_file.size() / sizeof(Normal_record)) {}
+
+  const Normal_record& at(std::uint64_t record)
+  {
+    if (record < m_first || record >= m_first + m_buffer.size()) {
+      if (record >= m_records) throw Tile_file_error("a vote names record " + std::to_string(record) +
+                                                     " of a normals file of " + std::to_string(m_records));
+      m_buffer.resize(std::size_t(std::min<std::uint64_t>(window, m_records - record)));
+      m_file.read_at(record * sizeof(Normal_record), m_buffer.data(), m_buffer.size() * sizeof(Normal_record));
+      m_first = record;
+    }
+    return m_buffer[std::size_t(record - m_first)];
+  }
+
+private:
+  static constexpr std::uint64_t window = 16384; // records, 512 KB
+  Input_file m_file;
+  std::uint64_t m_records, m_first = 0;
+  std::vector<Normal_record> m_buffer;
+};
+
 // The votes, summed per pair of pieces: each point that a tile fitted exactly
 // for another tile's own point, its normal against the owner's.
 inline Vote_weights summed_votes(const Tile_run_files& run, const Piece_nodes& nodes, Orientation_summary& summary)
@@ -107,15 +134,14 @@ inline Vote_weights summed_votes(const Tile_run_files& run, const Piece_nodes& n
     std::sort(votes.begin(), votes.end(), [](const Vote_record& x, const Vote_record& y) {
       return std::make_pair(x.owner, x.record) < std::make_pair(y.owner, y.record);
     });
-    std::unique_ptr<Input_file> file;
+    std::unique_ptr<Normal_window> normals;
     std::uint32_t open = no_piece;
     for (const Vote_record& v : votes) {
       if (v.owner != open) {
-        file = std::make_unique<Input_file>(run.file("fit", v.owner, "normals"));
+        normals = std::make_unique<Normal_window>(run.file("fit", v.owner, "normals"));
         open = v.owner;
       }
-      Normal_record theirs;
-      file->read_at(v.record * sizeof(Normal_record), &theirs, sizeof theirs);
+      const Normal_record& theirs = normals->at(v.record);
       if (theirs.piece == no_piece || nodes.parts[b].pieces[v.piece].own_points == 0) continue;
       const double dot = theirs.n[0] * v.n[0] + theirs.n[1] * v.n[1] + theirs.n[2] * v.n[2];
       std::size_t u = nodes.first[b] + v.piece, w = nodes.first[v.owner] + theirs.piece;
