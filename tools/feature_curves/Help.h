@@ -170,7 +170,7 @@ inline void help_running(Help_writer& h)
                        "of one tile, for clouds larger than memory; the curves are those of a run on the whole "
                        "cloud (see doc/Feature_curves/tiles.md); not with --points or --render");
   h.row("--tile-points N", "tiles of about N points (implies --tiles) [default: 1000000]");
-  h.row("--tile-dir DIR", "the folder of the tile files, which need about 2 x 24 + 32 bytes a point (48 more "
+  h.row("--tile-dir DIR", "the folder of the tile files, which need about 2 x 24 + 32 + 8 bytes a point (48 more "
                           "with normals); checked before the run [default: OUTPUT.tiles beside the first output]");
   h.row("--keep-tiles", "leave the tile files (else removed at the end, also on failure)");
   h.row("--tile-step STEP", "run one step of a tiled run on the files of --tile-dir, for a distributed driver "

@@ -61,8 +61,9 @@ struct Tiling_options
 inline std::uint64_t tile_files_bytes(std::uint64_t points, bool with_normals)
 {
   const std::uint64_t record = with_normals ? 48 : 24;
-  // The unsorted and the sorted points while sorting, and the normals of phase 1.
-  return points * (2 * record + sizeof(internal::tiles::Normal_record)) + (std::uint64_t(64) << 20);
+  // The unsorted and the sorted points while sorting, and the normals and
+  // local spacings of phase 1.
+  return points * (2 * record + sizeof(internal::tiles::Normal_record) + sizeof(double)) + (std::uint64_t(64) << 20);
 }
 
 namespace internal {
