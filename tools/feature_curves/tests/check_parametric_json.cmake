@@ -175,16 +175,8 @@ if(junction_count GREATER 0)
   endforeach()
 endif()
 
-foreach(check SEGMENTS:segment_count LINES:count_line ARCS:count_arc CIRCLES:count_circle
-              BSPLINES:count_bspline JUNCTIONS:junction_count)
-  string(REPLACE ":" ";" pair "${check}")
-  list(GET pair 0 expected)
-  list(GET pair 1 found)
-  if(DEFINED ${expected} AND NOT ${found} EQUAL ${expected})
-    string(TOLOWER "${expected}" what)
-    problem("${what}: ${${found}}, expected ${${expected}}")
-  endif()
-endforeach()
+check_counts(SEGMENTS:segment_count LINES:count_line ARCS:count_arc CIRCLES:count_circle
+             BSPLINES:count_bspline JUNCTIONS:junction_count)
 
 report_problems()
 message(STATUS "${FILE}: ${segment_count} segments (${count_line} lines, ${count_arc} arcs, "
