@@ -8,7 +8,6 @@
 #include "Parameter_options.h"
 #include "Types.h"
 
-#include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/IO/internal/parse_number.h>
 
 #include <cstddef>
@@ -170,8 +169,7 @@ inline void help_running(Help_writer& h)
   h.row("--tiles auto", "read and process INPUT (.xyz, .pwn or .ply) tile by tile from files, in the memory "
                        "of one tile, for clouds larger than memory; the curves are those of a run on the whole "
                        "cloud (see doc/Feature_curves/tiles.md); not with --points or --render");
-  h.row("--tile-points N", "tiles of about N points (implies --tiles) [default: " +
-                              std::to_string(fc::Default_parameters::tile_points) + "]");
+  h.row("--tile-points N", "tiles of about N points (implies --tiles) [default: 1000000]");
   h.row("--tile-dir DIR", "the folder of the tile files, which need about 2 x 24 + 32 + 8 bytes a point (48 more "
                           "with normals); checked before the run [default: OUTPUT.tiles beside the first output]");
   h.row("--keep-tiles", "leave the tile files (else removed at the end, also on failure)");

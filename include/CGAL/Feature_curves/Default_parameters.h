@@ -4,7 +4,6 @@
 #define CGAL_FEATURE_CURVES_DEFAULT_PARAMETERS_H
 
 #include <cstddef>
-#include <cstdint>
 
 namespace CGAL {
 namespace Feature_curves {
@@ -91,15 +90,6 @@ struct Default_parameters
   /// measured, in average spacings (or three times the median edge of the
   /// polyline, if longer).
   static constexpr double corner_window = 4.0;
-  /// @}
-
-  /// \name Tiled runs (tiled_detect_feature_curves())
-  /// @{
-  /// The target number of points of a tile: phase 1 of a tile of that many
-  /// points and its halo takes about 0.3 GB, and smaller tiles than the 4M
-  /// points tried first cost less time too (their working set stays in
-  /// cache; measured in `benchmark/Feature_curves/results/tiles_results.md`).
-  static constexpr std::uint64_t tile_points = 1000000;
   /// @}
 };
 

@@ -3,7 +3,6 @@
 #ifndef CGAL_FEATURE_CURVES_TILED_DETECT_FEATURE_CURVES_H
 #define CGAL_FEATURE_CURVES_TILED_DETECT_FEATURE_CURVES_H
 
-#include <CGAL/Feature_curves/Default_parameters.h>
 #include <CGAL/Feature_curves/Feature_curve_network.h>
 #include <CGAL/Feature_curves/IO/Point_stream.h>
 #include <CGAL/Feature_curves/Invalid_input_error.h>
@@ -49,8 +48,11 @@ struct Tiling_options
   bool keep_tile_files = false;
   /// Points sampled to place the cuts.
   std::size_t sample_size = std::size_t(1) << 20;
-  /// The target by default (`Default_parameters::tile_points`).
-  static constexpr std::uint64_t default_tile_points = Default_parameters::tile_points;
+  /// The target by default: phase 1 of a tile of that many points and its
+  /// halo takes about 0.3 GB, and smaller tiles than the 4M points tried
+  /// first cost less time too (their working set stays in cache; measured in
+  /// `benchmark/Feature_curves/results/tiles_results.md`).
+  static constexpr std::uint64_t default_tile_points = 1000000;
 };
 
 /// \ingroup PkgFeatureCurvesTiles
